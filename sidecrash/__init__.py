@@ -9,6 +9,6 @@ __version__ = "0.1.0"
 
 from .batch import simulate_many
 from .scenario import Scenario
-from .simulate import SimulationResult, simulate
+from .simulation import SimulationResult, simulate
 
 __all__ = ["__version__", "Scenario", "SimulationResult", "simulate", "simulate_many"]

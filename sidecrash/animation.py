@@ -24,7 +24,7 @@ import pandas as pd
 
 from . import plotting
 from .atomic import atomic_write, atomic_write_text
-from .constants import M_PER_MM
+from .units import M_PER_MM
 from .scenario import Scenario
 
 __all__ = ["DEFAULT_FRAMES", "DEFAULT_FPS", "DEFAULT_DPI", "frame_indices", "animate", "write_gif",
@@ -96,7 +96,7 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
     from matplotlib.patches import Circle
     from matplotlib.patches import Polygon as PolygonPatch
 
-    from .simulate import build_model
+    from .simulation import build_model
 
     scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
     setup = build_model(scenario)
@@ -267,7 +267,7 @@ def quick_look(result, path: str | Path | None = None, dpi: int = plotting.DEFAU
     ax = axes[1, 1]
     i = int(np.argmin(np.abs(ts["t_s"].to_numpy() - (summary.get("t_END_s") if np.isfinite(summary.get("t_END_s", np.nan))
                                                      else ts["t_s"].iloc[-1]))))
-    from .simulate import build_model
+    from .simulation import build_model
 
     contact = build_model(result.scenario).model.contact
     pose_a, pose_b = plotting._pose(ts, "A", i), plotting._pose(ts, "B", i)

@@ -20,7 +20,8 @@ from typing import Any
 import pandas as pd
 
 from .scenario import Scenario
-from .study import (ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_FAILED, STATUS_OK, canonical_json,
+from .columns import ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_FAILED, STATUS_OK
+from .study import (canonical_json,
                     scenario_id)
 
 __all__ = ["simulate_many"]

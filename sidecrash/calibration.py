@@ -276,13 +276,13 @@ def _runs(cases: list[Scenario]) -> list[dict[str, float]]:
     """Summaries of probe collisions (one batch of :func:`sidecrash.simulate_many`); a probe that
     fails raises, as a single simulation would."""
     from .batch import simulate_many
-    from .study import ERROR_COLUMN, STATUS_COLUMN, STATUS_OK
+    from .columns import ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_OK
 
     table = simulate_many(cases, processes=PROBE_PROCESSES)
     failed = table[table[STATUS_COLUMN] != STATUS_OK]
     if len(failed):
         raise RuntimeError(f"calibration probe failed: {failed[ERROR_COLUMN].iloc[0]}")
-    summary_columns = [c for c in table.columns if c not in ("scenario_id", STATUS_COLUMN, ERROR_COLUMN, "scenario_json")]
+    summary_columns = [c for c in table.columns if c not in (ID_COLUMN, STATUS_COLUMN, ERROR_COLUMN, SCENARIO_COLUMN)]
     return [{k: float(row[k]) for k in summary_columns} for row in table.to_dict(orient="records")]
 
 

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .constants import J_PER_KJ, KMH_TO_M_S, m_s_to_kmh
+from .units import J_PER_KJ, KMH_TO_M_S, m_s_to_kmh
 
 __all__ = ["Books", "book", "kinetic_energy_J", "translational_energy_kJ", "trapezoid_work_J"]
 

@@ -117,7 +117,7 @@ import pandas as pd
 import yaml
 
 from . import injury, nhtsa
-from .constants import G_ACCEL_m_s2, J_PER_KJ, M_PER_MM, kmh_to_m_s, m_s_to_kmh
+from .units import G_ACCEL_m_s2, J_PER_KJ, M_PER_MM, kmh_to_m_s, m_s_to_kmh
 from .energy import kinetic_energy_J
 from .errors import InputError
 from .params import load_parameter_set

@@ -67,7 +67,7 @@ from typing import Any
 import numpy as np
 
 from . import nhtsa
-from .constants import G_ACCEL_m_s2
+from .units import G_ACCEL_m_s2
 from .errors import InputError
 
 __all__ = [

@@ -2,7 +2,7 @@
 
 Every range the model accepts is here, once; :class:`sidecrash.Scenario` checks the numbers of
 :data:`SCENARIO_RANGES` when it is built, and :func:`check_model` (called by
-:func:`sidecrash.simulate.build_model`, before any step is integrated) checks what needs the
+:func:`sidecrash.simulation.build_model`, before any step is integrated) checks what needs the
 parameter set: the time step against the stiffest contact's period, the memory of the time
 histories, whether the cars can touch within ``t_max_s``. The workflow's config schema repeats
 the grid-axis ranges (``workflow/schemas/config.schema.yaml``).
@@ -18,7 +18,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from .constants import KMH_TO_M_S
+from .units import KMH_TO_M_S
 from .errors import InputError
 
 __all__ = [

@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from .constants import G_ACCEL_m_s2
+from .units import G_ACCEL_m_s2
 from .errors import InputError
 from .params import require_number
 

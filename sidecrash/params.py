@@ -26,8 +26,6 @@ __all__ = [
     "set_by_path",
     "get_by_path",
     "require_number",
-    "require_keys",
-    "finite_number",
 ]
 
 #: Folder of the bundled parameter sets.
@@ -221,32 +219,4 @@ def require_number(mapping: Mapping[str, Any], key: str, field: str, *, minimum:
             raise InputError(name, value, f"a number > {minimum:g}")
         if not exclusive and not value >= minimum:
             raise InputError(name, value, f"a number >= {minimum:g}")
-    return float(value)
-
-
-def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequence[str]) -> dict[str, Any]:
-    """Check that ``config`` is a mapping with exactly the keys of ``allowed``.
-
-    Raises :class:`InputError` naming ``section.key`` for the first unknown or missing key
-    (listing the valid keys). Returns a shallow copy as a dict.
-    """
-    keys = list(allowed)
-    if not isinstance(config, Mapping):
-        raise InputError(section, config, "a mapping with the keys: " + ", ".join(keys))
-    unknown = sorted(set(config) - set(keys))
-    if unknown:
-        raise InputError(f"{section}.{unknown[0]}", config[unknown[0]], "one of the keys: " + ", ".join(keys))
-    missing = [key for key in keys if key not in config]
-    if missing:
-        raise InputError(f"{section}.{missing[0]}", None, "a value (the key is required)")
-    return dict(config)
-
-
-def finite_number(name: str, value: Any, *, positive: bool = False) -> float:
-    """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
-    naming ``name``; booleans are not numbers."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(name, value, "a finite number" + (" > 0" if positive else ""))
-    if positive and not value > 0:
-        raise InputError(name, value, "a number > 0")
     return float(value)

@@ -49,7 +49,8 @@ from matplotlib.patches import Rectangle  # noqa: E402
 
 from . import riskfit  # noqa: E402
 from .atomic import atomic_write  # noqa: E402
-from .constants import M_PER_MM  # noqa: E402
+from .columns import ok_rows  # noqa: E402
+from .units import M_PER_MM  # noqa: E402
 from .errors import InputError  # noqa: E402
 from .scenario import Scenario  # noqa: E402
 
@@ -158,7 +159,6 @@ CROSSOVER_kJ = 90.0
 ZONE_LINESTYLES = ("-", "--", "-.", ":")
 
 _ZONE_WORK_RE = re.compile(r"^W_DB_(B\d+)_kJ$")
-_STATUS_OK = "ok"
 
 #: Defaults of the ``plots`` configuration section (the same as the workflow schema's).
 DEFAULT_PLOTS: dict[str, Any] = {"dpi": DEFAULT_DPI, "reference_points": "literature_reference_points"}
@@ -189,7 +189,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: int = DEFAULT_DPI) -> Path:
 
 
 def _ok(simulations: pd.DataFrame) -> pd.DataFrame:
-    rows = simulations.loc[simulations["status"] == _STATUS_OK] if "status" in simulations else simulations
+    rows = ok_rows(simulations)
     if rows.empty:
         raise InputError("simulations", "no successful scenario", "at least one row with status ok")
     return rows.sort_values("E_SI_kJ", kind="stable")
@@ -347,7 +347,7 @@ def _risk_rows(frame: pd.DataFrame | None, column: str) -> tuple[np.ndarray, np.
     """E_SI [kJ] and risk [-] of the successful rows with both finite (crash tests)."""
     if frame is None or frame.empty or column not in frame.columns:
         return np.array([]), np.array([])
-    rows = frame.loc[frame["status"] == _STATUS_OK] if "status" in frame.columns else frame
+    rows = ok_rows(frame)
     e_si, risk = rows["E_SI_kJ"].to_numpy(dtype=float), rows[column].to_numpy(dtype=float)
     keep = np.isfinite(e_si) & np.isfinite(risk)
     return e_si[keep], risk[keep]
@@ -597,7 +597,7 @@ def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFra
     Parameters
     ----------
     scenario : Scenario or mapping
-        The scenario of the run (rebuilds its cars with :func:`sidecrash.simulate.build_model`).
+        The scenario of the run (rebuilds its cars with :func:`sidecrash.simulation.build_model`).
     timeseries : pandas.DataFrame
         Its time histories (poses ``x_*_m``, ``y_*_m``, ``psi_*_rad``).
 
@@ -609,7 +609,7 @@ def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFra
         [m] in ``attrs["width_m"]`` and the zones' extents (u_front, u_rear) along B [m] in
         ``attrs["u_m"]``.
     """
-    from .simulate import build_model
+    from .simulation import build_model
 
     scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
     setup = build_model(scenario)
@@ -793,7 +793,7 @@ def fig_top_view(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFram
     The zones are drawn undeformed at the cars' poses (CG position and yaw from the time
     histories, the sample nearest to each instant); their overlap shows the crush.
     """
-    from .simulate import build_model
+    from .simulation import build_model
 
     scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
     setup = build_model(scenario)

@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from .atomic import atomic_write_csv, atomic_write_text
+from .columns import ok_rows
 from .errors import InputError
 from .yamlio import read_yaml_file
 
@@ -67,7 +68,6 @@ HIGH_ENERGY_QUANTILE = 0.75
 #: Points on which fitted curves are compared over their data span [-].
 COMPARE_POINTS = 101
 
-_STATUS_OK = "ok"
 
 
 def load_statements(path: str | Path | None = None) -> dict[str, Any]:
@@ -251,7 +251,7 @@ def paper_vs_model(simulations: pd.DataFrame, coefficients: pd.DataFrame, delta_
     statements = statements if statements is not None else load_statements()
     docs = str(statements.get("docs", "docs/calibration.md"))
     reasons = statements.get("validation_reasons", {})
-    rows = simulations.loc[simulations["status"] == _STATUS_OK] if "status" in simulations else simulations
+    rows = ok_rows(simulations)
     if rows.empty:
         raise InputError("simulations", "no successful scenario", "at least one row with status ok")
     records = []

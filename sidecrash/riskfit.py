@@ -44,10 +44,11 @@ import pandas as pd
 from scipy.special import expit
 
 from . import injury
+from .columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, STATUS_COLUMN, STATUS_OK, W_DB_kJ
 from .atomic import atomic_write_csv
 from .errors import InputError
 from .energy import translational_energy_kJ
-from .params import finite_number, require_keys
+from .schema import finite_number, require_keys
 
 __all__ = [
     "DEFAULT_FIT",
@@ -123,10 +124,8 @@ COEFFICIENT_COLUMNS = (
 
 #: Summary columns used: side impact energy and the struck car's kinetic energy at t = 0 and
 #: t_END [kJ], its deformation work at t_END [kJ].
-E_SI_COLUMN, E_KB0_COLUMN, E_KB_END_COLUMN, W_DB_COLUMN = "E_SI_kJ", "E_KB0_kJ", "E_KB_END_kJ", "W_DB_kJ"
+E_SI_COLUMN, E_KB0_COLUMN, E_KB_END_COLUMN, W_DB_COLUMN = E_SI_kJ, E_KB0_kJ, E_KB_END_kJ, W_DB_kJ
 
-#: Status column and value of a successful scenario (see :mod:`sidecrash.study`).
-STATUS_COLUMN, STATUS_OK = "status", "ok"
 
 
 def risk_column(region: str, level: int) -> str:

@@ -28,7 +28,7 @@ from .atomic import atomic_write_csv
 from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
-from .simulate import simulate
+from .simulation import simulate
 from .yamlio import read_yaml_file
 
 __all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "load_published", "model_quantities",

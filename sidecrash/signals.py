@@ -327,7 +327,7 @@ def integrate(t_s, a_m_s2, v0: float = 0.0) -> np.ndarray:
     t_s : array_like, shape (n,)
         Sample times [s], strictly increasing (need not be uniform).
     a_m_s2 : array_like, shape (n,)
-        Acceleration [m/s^2] (multiply g values by ``constants.G_ACCEL_m_s2``).
+        Acceleration [m/s^2] (multiply g values by ``units.G_ACCEL_m_s2``).
     v0 : float, optional
         Velocity at ``t_s[0]`` [m/s].
 

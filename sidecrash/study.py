@@ -66,11 +66,14 @@ import pandas as pd
 
 import sidecrash
 
+from .columns import (CHUNK_COLUMN, ERROR_COLUMN, ID_COLUMN, IMPACT_ENERGY_kJ, NOTES_COLUMN, SCENARIO_COLUMN,
+                      STATUS_COLUMN, STATUS_FAILED, STATUS_OK)
 from .atomic import atomic_write_json, atomic_write_parquet, atomic_write_text
 from .energy import translational_energy_kJ
 from .errors import InputError
 from .limits import NO_COLLISION, collision_happened
-from .params import finite_number, load_parameter_set, require_keys
+from .params import load_parameter_set
+from .schema import finite_number, require_keys
 from .scenario import DEFAULT_SCENARIO, Scenario
 
 __all__ = [
@@ -143,18 +146,11 @@ AXES: dict[str, tuple[str, str, str]] = {
 #: Axis columns in sort order (the grid is sorted by these, first column slowest).
 AXIS_COLUMNS: tuple[str, ...] = tuple(AXES)
 
-#: Column of the scenario id, of the chunk index and of the striking car's kinetic energy [kJ].
-ID_COLUMN, CHUNK_COLUMN, ENERGY_COLUMN = "scenario_id", "chunk", "impact_energy_kJ"
-
-#: Column holding the scenario's canonical JSON (re-simulate a row with ``Scenario.from_dict``).
-SCENARIO_COLUMN = "scenario_json"
+#: Column of the striking car's kinetic energy [kJ] (the grid's energy axis).
+ENERGY_COLUMN = IMPACT_ENERGY_kJ
 
 #: Input columns of the grid and of every result row, in order.
 INPUT_COLUMNS: tuple[str, ...] = (ID_COLUMN, CHUNK_COLUMN, *AXIS_COLUMNS, ENERGY_COLUMN)
-
-#: Status column, error column and their values.
-STATUS_COLUMN, ERROR_COLUMN = "status", "error"
-STATUS_OK, STATUS_FAILED = "ok", "failed"
 
 #: Hex digits of the SHA-256 of the canonical JSON kept as the scenario id (48 bits).
 ID_HEX_DIGITS = 12
@@ -854,7 +850,6 @@ EXPERIMENT_METRICS = (
 )
 
 #: Text column of the caveats of a row.
-NOTES_COLUMN = "notes"
 
 
 @dataclass(frozen=True)

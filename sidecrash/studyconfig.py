@@ -10,7 +10,7 @@ functions, when the workflow is parsed, i.e. before any job starts:
    the schema's defaults;
 3. :func:`check_config` checks every value the schema cannot, and every file the config names:
    the study grid, each grid point's scenario with the model's ranges
-   (:func:`sidecrash.simulate.build_model`, which also reads the parameter set and the
+   (:func:`sidecrash.simulation.build_model`, which also reads the parameter set and the
    risk-curve file), the fit and Delta-V sections, the example scenario, the validation's
    parameter set and calibration spec, the crash tests (metrics tables read, NHTSA tests read
    and checked to be front-to-side tests) and the literature reference points.
@@ -166,7 +166,7 @@ def _prefixed(prefix: str, exc: InputError) -> InputError:
 
 
 def _check_model(prefix: str, scenario) -> None:
-    from .simulate import build_model
+    from .simulation import build_model
 
     try:
         build_model(scenario)

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 import shapely
 
-from .constants import G_ACCEL_m_s2
+from .units import G_ACCEL_m_s2
 from .errors import InputError
 from .params import require_number
 

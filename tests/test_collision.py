@@ -9,9 +9,9 @@ import pytest
 from scipy.optimize import brentq
 
 import sidecrash
-from sidecrash.constants import KMH_TO_M_S
+from sidecrash.units import KMH_TO_M_S
 from sidecrash.contact import SeriesTable
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 REQUIRED_SUMMARY = [
     "E_SI_kJ", "t_END_s", "E_KA0_kJ", "E_KB0_kJ", "E_KA_END_kJ", "E_KB_END_kJ", "W_DA_kJ",

@@ -15,8 +15,8 @@ import pytest
 import sidecrash
 from sidecrash import energy
 from sidecrash.collision import integrate_collision
-from sidecrash.constants import KMH_TO_M_S
-from sidecrash.simulate import build_model
+from sidecrash.units import KMH_TO_M_S
+from sidecrash.simulation import build_model
 
 #: Free collisions (tyres off, no dummy): the grid corners (30-60 km/h, 1000-3500 kg, impact
 #: energy 30-350 kJ), the example, an oblique and an oblique-offset impact.

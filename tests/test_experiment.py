@@ -32,7 +32,7 @@ from scipy.integrate import quad
 
 from sidecrash import experiment, injury, nhtsa
 from sidecrash.cli import main
-from sidecrash.constants import G_ACCEL_m_s2, J_PER_KJ, M_PER_MM, m_s_to_kmh
+from sidecrash.units import G_ACCEL_m_s2, J_PER_KJ, M_PER_MM, m_s_to_kmh
 from sidecrash.errors import EXIT_BAD_INPUT, InputError
 from sidecrash.params import load_parameter_set
 

@@ -22,7 +22,7 @@ from sidecrash import nhtsa, studyconfig, yamlio
 from sidecrash.commands.simulate import parse_set
 from sidecrash.errors import InputError
 from sidecrash.scenario import DEFAULT_SCENARIO
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 from test_experiment import write_side_test
 
@@ -199,7 +199,7 @@ def test_set_on_the_command_line_exits_0_or_2_before_simulating(items):
 
     from sidecrash.cli import main
 
-    module = sys.modules["sidecrash.simulate"]
+    module = sys.modules["sidecrash.simulation"]
     original = module.simulate
 
     class Stop(Exception):

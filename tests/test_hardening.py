@@ -22,7 +22,7 @@ import sidecrash
 from sidecrash import limits, study, studyconfig, yamlio
 from sidecrash.cli import main
 from sidecrash.errors import EXIT_BAD_INPUT, InputError
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 from test_experiment import write_side_test
 
@@ -467,7 +467,7 @@ def test_case_12_out_is_a_file_refused_before_simulating(tmp_path, capsys, monke
     def never(*args, **kwargs):  # the check comes before any simulation
         raise AssertionError("simulated")
 
-    monkeypatch.setattr(sys.modules["sidecrash.simulate"], "simulate", never)
+    monkeypatch.setattr(sys.modules["sidecrash.simulation"], "simulate", never)
     code, _, err = run_cli(["simulate", "--default", "--out", target], capsys)
     assert_clean_error(code, err, "--out")
     assert target.read_text() == "keep me\n"
@@ -550,7 +550,7 @@ def test_case_13_no_collision_is_said_not_reported_as_zero_risk(tmp_path, capsys
     def no_contact(scenario):
         return sidecrash.SimulationResult(summary, real.timeseries, scenario)
 
-    monkeypatch.setattr(sys.modules["sidecrash.simulate"], "simulate", no_contact)
+    monkeypatch.setattr(sys.modules["sidecrash.simulation"], "simulate", no_contact)
     code, _, err = run_cli(["simulate", "--default", "--out", tmp_path / "o", "--no-timeseries"], capsys)
     assert code == 0 and "no collision" in err
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["collision"] is False

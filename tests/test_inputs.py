@@ -11,7 +11,7 @@ import sidecrash
 from sidecrash.cli import main
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set, missing_provenance
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 
 def _params_with(edit):

@@ -16,7 +16,7 @@ import pytest
 
 import nhtsa_synthetic as syn
 from sidecrash import experiment, isomme, nhtsa
-from sidecrash.constants import G_ACCEL_m_s2
+from sidecrash.units import G_ACCEL_m_s2
 from sidecrash.errors import InputError
 
 #: Instrumentation fields both layouts must agree on.

@@ -17,7 +17,7 @@ import sidecrash
 from sidecrash import kernel
 from sidecrash.collision import integrate_collision
 from sidecrash.energy import book
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 SUMMARY_RTOL = 1e-9
 SERIES_RTOL = 1e-8

@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 
 from sidecrash import nhtsa
-from sidecrash.constants import G_ACCEL_m_s2
+from sidecrash.units import G_ACCEL_m_s2
 from sidecrash.errors import InputError
 from sidecrash.signals import DEFAULT_CFC, cfc_filter, delta_v
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import sidecrash
-from sidecrash.constants import G_ACCEL_m_s2
+from sidecrash.units import G_ACCEL_m_s2
 from sidecrash.occupant import DummySolid, OccupantInput, simulate_solid, station_depth
 
 T = np.linspace(0.0, 1.5, 3751)  # long enough for the seat spring-damper to settle
@@ -234,7 +234,7 @@ def test_fixed_step_rk4_converges_in_the_default_collision(monkeypatch):
 
     from sidecrash.occupant import SUBSTEPS
 
-    sim = sys.modules["sidecrash.simulate"]  # the module (the package's attribute is the function)
+    sim = sys.modules["sidecrash.simulation"]  # the module (the package's attribute is the function)
 
     base = sidecrash.simulate().summary
     monkeypatch.setattr(sim, "simulate_solid", functools.partial(simulate_solid, substeps=4 * SUBSTEPS))

@@ -11,10 +11,10 @@ import pytest
 
 import sidecrash
 from sidecrash import sidetests
-from sidecrash.constants import KMH_TO_M_S
+from sidecrash.units import KMH_TO_M_S
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set, missing_provenance
-from sidecrash.simulate import build_model
+from sidecrash.simulation import build_model
 
 ROOT = Path(__file__).resolve().parents[1]
 TESTS = [{"name": "fmvss214-mdb", "scenario": str(ROOT / "config" / "scenarios" / "fmvss214-mdb.yaml")},

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from scipy.signal import lfilter
 
-from sidecrash.constants import G_ACCEL_m_s2
+from sidecrash.units import G_ACCEL_m_s2
 from sidecrash.errors import InputError
 from sidecrash.signals import (
     CFC_CLASSES,

@@ -18,7 +18,7 @@ from scipy.special import expit
 
 import sidecrash
 from sidecrash import literature, paths, plotting, riskfit, study
-from sidecrash.constants import J_PER_KJ, KMH_TO_M_S
+from sidecrash.units import J_PER_KJ, KMH_TO_M_S
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
 from sidecrash.scenario import Scenario

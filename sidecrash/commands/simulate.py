@@ -79,7 +79,7 @@ def _check_out(out: Path, names: list[str]) -> None:
 def run(args: argparse.Namespace) -> int:
     """Handler of ``sidecrash simulate``."""
     from ..scenario import Scenario
-    from ..simulate import simulate
+    from ..simulation import simulate
 
     if args.scenario is None and not args.default:
         raise InputError("scenario", "no scenario file and no --default",

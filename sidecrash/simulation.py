@@ -18,7 +18,7 @@ import shapely
 from . import energy, injury
 from . import tyre as tyre_model
 from .collision import BODY_FIELDS, CollisionModel, TyreSet, integrate_collision
-from .constants import KMH_TO_M_S
+from .units import KMH_TO_M_S
 from .contact import ContactModel
 from .errors import InputError
 from .limits import check_model

@@ -1,0 +1,277 @@
+"""One validator for every input document: a JSON schema (2020-12, kept as YAML), the first
+violation turned into one :class:`~sidecrash.errors.InputError`.
+
+The bundled data files (parameter sets, tyres, risk curves, literature points, calibration
+specs, side tests, uncertainty inputs) have their schemas in ``sidecrash/data/schemas/``,
+loaded by name with :func:`load_schema`; the study configuration has its schema in the
+workflow (``workflow/schemas/config.schema.yaml``), applied by
+:func:`sidecrash.studyconfig.apply_schema` through :func:`validate` too.
+
+A schema states a field's type, range, allowed values and default once.  The message says
+what the hand-written checks said: the dotted field, the value given and what is allowed
+(``struck.mass_kg: got -3; allowed: a number >= 500``).  A ``number`` is a finite one here
+(NaN and infinity are rejected), and a boolean is never a number.
+
+A keyword ``x-allowed`` on a schema node overrides the generated "allowed" text of any
+violation at that node (for a rule whose reason the reader needs, such as a physical range).
+"""
+from __future__ import annotations
+
+import copy
+import functools
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError, excerpt
+
+__all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "with_defaults", "defaults", "require_keys",
+           "finite_number"]
+
+#: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
+SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
+
+#: Suffix of a schema file.
+SCHEMA_SUFFIX = ".schema.yaml"
+
+#: Longest list of allowed keys or values spelled out in a message [-].
+MAX_LISTED = 40
+
+
+def schema_names() -> list[str]:
+    """Names of the bundled schemas (``load_schema`` accepts these)."""
+    return sorted(p.name[: -len(SCHEMA_SUFFIX)] for p in SCHEMA_DIR.glob(f"*{SCHEMA_SUFFIX}"))
+
+
+@functools.lru_cache(maxsize=None)
+def _read_schema(path: str) -> Mapping[str, Any]:
+    from .yamlio import read_yaml_file
+
+    data = read_yaml_file(path, "schema")
+    if not isinstance(data, Mapping):
+        raise InputError("schema", path, "a JSON schema (a YAML mapping)")
+    return data
+
+
+def load_schema(name_or_path: str | Path) -> Mapping[str, Any]:
+    """A schema by bundled name (``"params"``) or by path to a YAML file.
+
+    Raises
+    ------
+    InputError
+        An unknown name (the message lists the bundled ones) or an unreadable file.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    if path.suffix not in {".yaml", ".yml"}:
+        path = SCHEMA_DIR / f"{text}{SCHEMA_SUFFIX}"
+        if not path.is_file():
+            raise InputError("schema", text, "one of: " + ", ".join(schema_names()))
+    return _read_schema(str(path))
+
+
+def _is_finite_number(_checker: Any, value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _is_integer(_checker: Any, value: Any) -> bool:
+    return _is_finite_number(_checker, value) and float(value).is_integer()
+
+
+@functools.lru_cache(maxsize=1)
+def _validator_class():
+    import jsonschema
+
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine_many({"number": _is_finite_number, "integer": _is_integer})
+    return jsonschema.validators.extend(base, type_checker=checker)
+
+
+_TYPE_WORDS = {
+    "number": "a finite number", "integer": "a whole number", "string": "a text", "boolean": "true or false",
+    "array": "a list", "object": "a mapping", "null": "null",
+}
+
+
+def _listing(values: Any) -> str:
+    items = [str(v) for v in values]
+    if len(items) > MAX_LISTED:
+        items = [*items[:MAX_LISTED], f"... ({len(items)} in all)"]
+    return ", ".join(items)
+
+
+def _bound_words(schema: Mapping[str, Any]) -> str:
+    parts = []
+    for key, op in (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="), ("exclusiveMaximum", "<")):
+        if key in schema:
+            parts.append(f"{op} {schema[key]:g}" if isinstance(schema[key], (int, float)) else f"{op} {schema[key]}")
+    return " and ".join(parts)
+
+
+def _type_words(kind: Any) -> str:
+    kinds = kind if isinstance(kind, list) else [kind]
+    return " or ".join(_TYPE_WORDS.get(k, str(k)) for k in kinds)
+
+
+def _allowed(error: Any) -> str:
+    """What would have been accepted, in the project's wording, for one jsonschema error."""
+    schema = error.schema if isinstance(error.schema, Mapping) else {}
+    if "x-allowed" in schema:
+        return str(schema["x-allowed"])
+    kind = error.validator
+    if kind == "type":
+        words = _type_words(error.validator_value)
+        bounds = _bound_words(schema)
+        return f"{words} {bounds}" if bounds else words
+    if kind in {"minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"}:
+        noun = "a whole number" if schema.get("type") == "integer" else "a number"
+        return f"{noun} {_bound_words(schema)}"
+    if kind == "enum":
+        return "one of: " + _listing(error.validator_value)
+    if kind == "const":
+        return f"{excerpt(error.validator_value)}"
+    if kind in {"additionalProperties", "unevaluatedProperties"}:
+        keys = list((schema.get("properties") or {}).keys())
+        return "one of the keys: " + _listing(keys) if keys else "no further keys"
+    if kind == "required":
+        return "a value (the key is required)"
+    if kind == "minItems":
+        return f"a list of at least {error.validator_value} item(s)"
+    if kind == "maxItems":
+        return f"a list of at most {error.validator_value} item(s)"
+    if kind == "uniqueItems":
+        return "a list without repeated items"
+    if kind == "minLength":
+        return "a non-empty text" if error.validator_value == 1 else f"a text of at least {error.validator_value} characters"
+    if kind == "pattern":
+        return f"a text matching {error.validator_value}"
+    if kind in {"oneOf", "anyOf"}:
+        options = [_describe(option) for option in error.validator_value]
+        return " or ".join(o for o in options if o) or error.message
+    if kind == "minProperties":
+        return f"a mapping with at least {error.validator_value} key(s)"
+    return error.message
+
+
+def _describe(schema: Any) -> str:
+    """A short description of what a (sub)schema accepts, for a ``oneOf`` message."""
+    if not isinstance(schema, Mapping):
+        return ""
+    if "x-allowed" in schema:
+        return str(schema["x-allowed"])
+    if "enum" in schema:
+        return "one of: " + _listing(schema["enum"])
+    if "const" in schema:
+        return excerpt(schema["const"])
+    if "type" in schema:
+        bounds = _bound_words(schema)
+        words = _type_words(schema["type"])
+        return f"{words} {bounds}" if bounds else words
+    return schema.get("description", "")
+
+
+def _first_error(validator: Any, instance: Any) -> Any:
+    import jsonschema
+
+    return jsonschema.exceptions.best_match(validator.iter_errors(instance))
+
+
+def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) -> None:
+    """Check ``instance`` against ``schema``; the first violation is one :class:`InputError`.
+
+    Parameters
+    ----------
+    instance : Any
+        The document as read (a mapping, a list, ...).
+    schema : str, path or mapping
+        A bundled schema's name, a schema file or the schema itself.
+    where : str
+        What the document is (``"params sedan-2001"``, ``"uncertainty.inputs"``): the field of
+        the message is ``where.dotted.path`` of the offending value.
+
+    Raises
+    ------
+    InputError
+        ``where.key.sub: got <value>; allowed: <what the schema allows>``. A missing required
+        key is named by itself (``where.key``, value ``None``), an unknown one likewise.
+    """
+    if not isinstance(schema, Mapping):
+        schema = load_schema(schema)
+    error = _first_error(_validator_class()(schema), instance)
+    if error is None:
+        return
+    path = [str(part) for part in error.absolute_path]
+    value = error.instance
+    if error.validator == "required":
+        missing = [k for k in error.validator_value if not (isinstance(value, Mapping) and k in value)]
+        path.append(missing[0] if missing else "")
+        value = None
+    elif error.validator in {"additionalProperties", "unevaluatedProperties"} and isinstance(value, Mapping):
+        known = set((error.schema.get("properties") or {}).keys())
+        unknown = sorted((k for k in value if k not in known), key=str)
+        if unknown:
+            path.append(str(unknown[0]))
+            value = error.instance[unknown[0]]
+    field = ".".join([where, *path]) if where else ".".join(path) or "document"
+    raise InputError(field, value, _allowed(error))
+
+
+def defaults(schema: str | Path | Mapping[str, Any]) -> dict[str, Any]:
+    """The defaults a schema states for an object's properties, nested objects included
+    (``defaults("config")["study"]["chunk_size"]``)."""
+    if not isinstance(schema, Mapping):
+        schema = load_schema(schema)
+    out: dict[str, Any] = {}
+    _fill(out, schema)
+    return out
+
+
+def _fill(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
+    for key, sub in (schema.get("properties") or {}).items():
+        if not isinstance(sub, Mapping):
+            continue
+        if key not in instance and "default" in sub:
+            instance[key] = copy.deepcopy(sub["default"])
+        if isinstance(instance.get(key), dict):
+            _fill(instance[key], sub)
+
+
+def with_defaults(instance: Mapping[str, Any], schema: str | Path | Mapping[str, Any], where: str) -> dict[str, Any]:
+    """Validate ``instance``, then return a deep copy with the schema's defaults filled in
+    (and validate again, so a default that a schema got wrong is caught)."""
+    if not isinstance(schema, Mapping):
+        schema = load_schema(schema)
+    validate(instance, schema, where)
+    out = copy.deepcopy(dict(instance))
+    _fill(out, schema)
+    validate(out, schema, where)
+    return out
+
+
+def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequence[str]) -> dict[str, Any]:
+    """Check that ``config`` is a mapping with exactly the keys of ``allowed``.
+
+    Raises :class:`InputError` naming ``section.key`` for the first unknown or missing key
+    (listing the valid keys). Returns a shallow copy as a dict.
+    """
+    keys = list(allowed)
+    if not isinstance(config, Mapping):
+        raise InputError(section, config, "a mapping with the keys: " + ", ".join(keys))
+    unknown = sorted(set(config) - set(keys))
+    if unknown:
+        raise InputError(f"{section}.{unknown[0]}", config[unknown[0]], "one of the keys: " + ", ".join(keys))
+    missing = [key for key in keys if key not in config]
+    if missing:
+        raise InputError(f"{section}.{missing[0]}", None, "a value (the key is required)")
+    return dict(config)
+
+
+def finite_number(name: str, value: Any, *, positive: bool = False) -> float:
+    """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
+    naming ``name``; booleans are not numbers."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(name, value, "a finite number" + (" > 0" if positive else ""))
+    if positive and not value > 0:
+        raise InputError(name, value, "a number > 0")
+    return float(value)
