@@ -50,6 +50,16 @@ def _clean(exc: InputError) -> None:
     assert "\n" not in text.strip() and len(text) <= MAX_MESSAGE_CHARS, text[:2000]
 
 
+def _scenario_or_clean_error(load, source) -> None:
+    """``load(source)`` gives a complete scenario or raises one clean :class:`InputError`."""
+    try:
+        scenario = load(source)
+    except InputError as exc:
+        _clean(exc)
+    else:
+        assert set(scenario.to_dict()) == set(DEFAULT_SCENARIO)
+
+
 # --------------------------------------------------------------------------------------------
 # Strategies
 # --------------------------------------------------------------------------------------------
@@ -131,23 +141,13 @@ def test_yaml_bytes_give_data_or_input_error(data):
 @given(st.one_of(st.binary(max_size=300), _YAML_TEXT.map(lambda t: t.encode("utf-8", "surrogatepass"))))
 def test_scenario_file_bytes_give_a_scenario_or_input_error(data):
     with tempfile.TemporaryDirectory() as tmp:
-        try:
-            scenario = sidecrash.Scenario.from_yaml(_within(Path(tmp), "s.yaml", data))
-        except InputError as exc:
-            _clean(exc)
-        else:
-            assert set(scenario.to_dict()) == set(DEFAULT_SCENARIO)
+        _scenario_or_clean_error(sidecrash.Scenario.from_yaml, _within(Path(tmp), "s.yaml", data))
 
 
 @fuzz_settings(FAST_EXAMPLES)
 @given(st.one_of(_NESTED, _SCENARIO))
 def test_nested_structure_gives_a_scenario_or_input_error(data):
-    try:
-        scenario = sidecrash.Scenario.from_dict(data)
-    except InputError as exc:
-        _clean(exc)
-    else:
-        assert set(scenario.to_dict()) == set(DEFAULT_SCENARIO)
+    _scenario_or_clean_error(sidecrash.Scenario.from_dict, data)
 
 
 @fuzz_settings(FAST_EXAMPLES)
