@@ -16,10 +16,10 @@ include: "workflow/rules/resources.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/experiments.smk"
-include: "workflow/rules/plots.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/sidetests.smk"
 include: "workflow/rules/uncertainty.smk"
+include: "workflow/rules/plots.smk"  # last: its report pages take the other rules' outputs
 
 
 # Front page: paper versus model, provenance, then workflow/report/workflow.rst (rule front_page).

@@ -29,7 +29,8 @@ import time
 from pathlib import Path
 
 import sidecrash
-from sidecrash import study
+from sidecrash.columns import SCENARIO_COLUMN, STATUS_COLUMN, STATUS_OK
+from sidecrash.study.grid import build_grid
 from sidecrash.yamlio import read_yaml_file
 
 HERE = Path(__file__).resolve().parent
@@ -116,8 +117,8 @@ def _cpu_with_children() -> float:
 
 def batch(processes: int, sizes: list[int]) -> None:
     print(f"## simulate_many on {processes} processes, grid {GRID_CONFIG.name} ({load()})")
-    grid = study.build_grid(read_yaml_file(GRID_CONFIG, "benchmark grid")["study"])
-    scenarios = [json.loads(text) for text in grid[study.SCENARIO_COLUMN]]
+    grid = build_grid(read_yaml_file(GRID_CONFIG, "benchmark grid")["study"])
+    scenarios = [json.loads(text) for text in grid[SCENARIO_COLUMN]]
     sidecrash.simulate()
     print("| scenarios | wall time | wall per scenario | CPU, all processes | CPU per scenario | failed |")
     print("|---|---|---|---|---|---|")
@@ -125,7 +126,7 @@ def batch(processes: int, sizes: list[int]) -> None:
         t0, c0 = time.perf_counter(), _cpu_with_children()
         table = sidecrash.simulate_many(scenarios[:n], processes=processes)
         wall, cpu = time.perf_counter() - t0, _cpu_with_children() - c0
-        failed = int((table[study.STATUS_COLUMN] != study.STATUS_OK).sum())
+        failed = int((table[STATUS_COLUMN] != STATUS_OK).sum())
         print(f"| {n} | {wall:.1f} s | {1e3 * wall / n:.1f} ms | {cpu:.1f} s | {1e3 * cpu / n:.1f} ms | {failed} |")
     print(f"({load()})\n")
 

@@ -204,7 +204,7 @@ def write_gif_page(gif_path: str | Path, html_path: str | Path, title: str, capt
 def write_example_animation(timeseries_path: str | Path, summary_path: str | Path, gif_path: str | Path,
                             html_path: str | Path, frames: int = DEFAULT_FRAMES, fps: int = DEFAULT_FPS,
                             dpi: int = DEFAULT_DPI, caption: str = "") -> Path:
-    """Animate the study's example collision (files of :func:`sidecrash.study.write_example`)."""
+    """Animate the study's example collision (files of :func:`sidecrash.study.example.write_example`)."""
     import json
 
     data = json.loads(Path(summary_path).read_text(encoding="utf-8"))

@@ -1,8 +1,9 @@
 """Many collisions at once: ``sidecrash.simulate_many(scenarios, processes=None)``.
 
-Each scenario is simulated by :func:`sidecrash.simulate`; one that raises (any exception) is
-recorded as a row with ``status = "failed"`` and the error text, without spoiling the others
-(the vocabulary of the study's chunk tables, :mod:`sidecrash.study`). The scenarios are spread
+Each scenario is simulated by :func:`sidecrash.simulation.simulate` (or the ``simulate``
+function given); one that raises (any exception) is recorded as a row with ``status =
+"failed"`` and the error text, without spoiling the others (the vocabulary of the study's
+chunk tables, :mod:`sidecrash.study`). The scenarios are spread
 over a pool of worker processes in contiguous blocks and the rows come back in the order of the
 input, whatever the number of processes, so the table does not depend on the machine.
 """
@@ -13,16 +14,15 @@ import math
 import multiprocessing
 import os
 import traceback
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import pandas as pd
 
 from .scenario import Scenario
+from .simulation import simulate as simulate_one
 from .columns import ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_FAILED, STATUS_OK
-from .study import (canonical_json,
-                    scenario_id)
 
 __all__ = ["simulate_many"]
 
@@ -33,7 +33,7 @@ log = logging.getLogger(__name__)
 _BLOCKS_PER_PROCESS = 4
 
 
-def _one(item: Any, i: int, keep_timeseries: bool):
+def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any]):
     """Check and simulate one scenario (in a worker).
 
     Returns
@@ -42,7 +42,7 @@ def _one(item: Any, i: int, keep_timeseries: bool):
         (scenario id, canonical JSON, summary, error, time series): id and JSON None when the
         item is not a valid scenario, summary None and the error text when it fails.
     """
-    import sidecrash  # the package's simulate, looked up at call time
+    from .study.grid import canonical_json, scenario_id
 
     ident = text = None
     try:
@@ -55,7 +55,7 @@ def _one(item: Any, i: int, keep_timeseries: bool):
         data = scenario.to_dict()
         text = canonical_json(data)
         ident = scenario_id(data)
-        result = sidecrash.simulate(scenario)
+        result = simulate(scenario)
     except Exception as exc:  # noqa: BLE001 - any failure is recorded with the scenario
         log.warning("scenario %s failed: %s: %s\n%s", i, type(exc).__name__, exc, traceback.format_exc())
         return ident, text, None, f"{type(exc).__name__}: {exc}", None
@@ -63,12 +63,12 @@ def _one(item: Any, i: int, keep_timeseries: bool):
     return ident, text, summary, None, result.timeseries if keep_timeseries else None
 
 
-def _block(items: list[tuple[int, Any]], keep_timeseries: bool):
-    return [_one(item, i, keep_timeseries) for i, item in items]
+def _block(items: list[tuple[int, Any]], keep_timeseries: bool, simulate: Callable[..., Any]):
+    return [_one(item, i, keep_timeseries, simulate) for i, item in items]
 
 
 def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: int | None = None,
-                  keep_timeseries: bool = False):
+                  keep_timeseries: bool = False, simulate: Callable[..., Any] = simulate_one):
     """Simulate many scenarios; one row of summary per scenario, in the input order.
 
     Parameters
@@ -80,14 +80,17 @@ def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: 
         there are scenarios.
     keep_timeseries : bool
         Also return each scenario's time series.
+    simulate : callable
+        Simulates one scenario (default :func:`sidecrash.simulation.simulate`); with several
+        processes it must be picklable (a module-level function).
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``scenario_id`` (:func:`sidecrash.study.scenario_id`), ``status`` (``"ok"`` or
+        Columns ``scenario_id`` (:func:`sidecrash.study.grid.scenario_id`), ``status`` (``"ok"`` or
         ``"failed"``), ``error`` (the exception's type and text, None when ok),
         ``scenario_json`` (canonical JSON: ``Scenario.from_dict(json.loads(...))`` re-simulates
-        the row), then the summary of :func:`sidecrash.simulate` sorted by name (NaN where
+        the row), then the summary of :func:`sidecrash.simulation.simulate` sorted by name (NaN where
         failed). With ``keep_timeseries``: ``(table, frames)``, ``frames`` a list of the time
         series DataFrames (None where failed).
 
@@ -105,7 +108,7 @@ def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: 
     items = list(enumerate(scenarios))
     processes = max(1, min(processes, len(items)))
     if processes == 1:
-        results = _block(items, keep_timeseries)
+        results = _block(items, keep_timeseries, simulate)
     else:
         n_blocks = min(len(items), processes * _BLOCKS_PER_PROCESS)
         size = math.ceil(len(items) / n_blocks)
@@ -113,7 +116,8 @@ def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: 
         # fork: the workers inherit the imported modules and the loaded kernel.
         context = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
         with ProcessPoolExecutor(max_workers=processes, mp_context=context) as pool:
-            results = [r for block in pool.map(_block, blocks, [keep_timeseries] * len(blocks)) for r in block]
+            results = [r for block in pool.map(_block, blocks, [keep_timeseries] * len(blocks), [simulate] * len(blocks))
+                       for r in block]
     records, frames = [], []
     for ident, text, summary, error, frame in results:
         status = STATUS_OK if summary is not None else STATUS_FAILED

@@ -14,8 +14,8 @@ Neither is a measurement. The values, the paper's wording and the conversions ar
 :func:`load_reference_points`. :func:`place_reference_points` turns them into marks on the
 (E_SI, risk) plane of Figs. 18-19: a ``kinetic_energy`` conversion is ``E_SI = 0.5 m v^2``; a
 ``delta_v_wdb`` conversion is ``E_KB* = 0.5 m dv^2``, ``W_DB`` from
-:func:`sidecrash.riskfit.fit_wdb` over the study's simulations and ``E_SI = E_KB* + W_DB``
-(eq. 2), exactly the computation of :func:`sidecrash.riskfit.delta_v_table`. The marks carry
+:func:`sidecrash.analysis.delta_v.fit_wdb` over the study's simulations and ``E_SI = E_KB* + W_DB``
+(eq. 2), exactly the computation of :func:`sidecrash.analysis.delta_v.delta_v_table`. The marks carry
 their provenance (reference number, label, paper section, quote, conversion) into the
 figures' legends and into ``results/literature_reference_marks.csv``.
 """
@@ -388,12 +388,12 @@ def _energies(point: ReferencePoint, simulations: pd.DataFrame | None, fit_degre
             text += f" (the paper: {conv['paper_E_SI_kJ']:g} kJ)"
         return dict(E_SI=(energy, energy), E_KB=(nan, nan), W_DB=(nan, nan), fit_mass=nan, fit_n=0,
                     extrapolated=False, text=text)
-    from . import riskfit  # riskfit imports nothing from here; local import keeps the module light
+    from .analysis import delta_v  # imports nothing from here; a local import keeps the module light
 
     if simulations is None:
         raise InputError(f"reference point {point.id}", "no simulations",
                          "the study's simulations (conversion delta_v_wdb needs the W_DB(E_KB*) fit)")
-    wdb = riskfit.fit_wdb(simulations, mass, fit_degree)
+    wdb = delta_v.fit_wdb(simulations, mass, fit_degree)
     speeds = np.asarray(conv["delta_v_kmh"], dtype=float)
     e_kb = _kinetic_energy_kJ(mass, speeds)
     w_db = np.asarray(wdb(e_kb), dtype=float)
@@ -403,7 +403,7 @@ def _energies(point: ReferencePoint, simulations: pd.DataFrame | None, fit_degre
     speeds_text = " / ".join(f"{v:g}" for v in speeds)
     text = (f"E_KB* = 0.5 x {mass:g} kg x dv^2 = {' / '.join(f'{e:.4g}' for e in e_kb)} kJ for dv = "
             f"{speeds_text} km/h; W_DB(E_KB*) = {terms} (least-squares fit through the origin, degree "
-            f"{fit_degree}, sidecrash.riskfit.fit_wdb over {wdb.n} study scenarios with struck mass "
+            f"{fit_degree}, sidecrash.analysis.delta_v.fit_wdb over {wdb.n} study scenarios with struck mass "
             f"{wdb.struck_mass_kg:g} kg) = {' / '.join(f'{w:.4g}' for w in w_db)} kJ; E_SI = E_KB* + W_DB "
             f"(eq. 2) = {' / '.join(f'{e:.4g}' for e in e_si)} kJ")
     extrapolated = bool(np.any((e_kb < wdb.E_KB_min_kJ) | (e_kb > wdb.E_KB_max_kJ)))
@@ -426,7 +426,7 @@ def place_reference_points(reference_set: ReferenceSet | str | Path = DEFAULT_RE
         A loaded set or a name / file for :func:`load_reference_points`.
     simulations : pandas.DataFrame, optional
         The study table (``results/simulations.parquet``); required by ``delta_v_wdb``
-        conversions (the study's W_DB(E_KB*) relation, :func:`sidecrash.riskfit.fit_wdb`).
+        conversions (the study's W_DB(E_KB*) relation, :func:`sidecrash.analysis.delta_v.fit_wdb`).
     fit_degree : int
         Degree of the W_DB(E_KB*) polynomial (the ``delta_v.fit_degree`` of the study).
 

@@ -13,7 +13,7 @@ Study figures (from ``results/simulations.parquet`` and the fitted coefficients)
   measurement").
 
 Example-collision figures (from its time histories and summary, see
-:func:`sidecrash.study.write_example`): :func:`fig12b_energy_time`,
+:func:`sidecrash.study.example.write_example`): :func:`fig12b_energy_time`,
 :func:`fig13a_summed_deformation` (decrease of the CG distance, as the paper),
 :func:`fig13b_crush_contour` (the side's crush along the car at several instants),
 :func:`fig14_occupant`, :func:`fig15_zone_depth_force`, :func:`fig16_zone_work` and
@@ -47,7 +47,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from . import riskfit  # noqa: E402
+from .analysis import riskfit  # noqa: E402
 from .atomic import atomic_write  # noqa: E402
 from .columns import ok_rows  # noqa: E402
 from .units import M_PER_MM  # noqa: E402
@@ -427,7 +427,7 @@ def fig_risk(simulations: pd.DataFrame, coefficients: pd.DataFrame, region: str,
     simulations : pandas.DataFrame
         The study table.
     coefficients : pandas.DataFrame
-        The fitted coefficients (:func:`sidecrash.riskfit.fit_coefficients`).
+        The fitted coefficients (:func:`sidecrash.analysis.riskfit.fit_coefficients`).
     region : str
         ``head`` or ``torso``.
     levels : sequence of int, optional
@@ -435,9 +435,9 @@ def fig_risk(simulations: pd.DataFrame, coefficients: pd.DataFrame, region: str,
     figure_number : str
         Paper figure number for the title (``"18"``).
     experiments : pandas.DataFrame, optional
-        Crash tests (:func:`sidecrash.study.experiments_table`): dark squares.
+        Crash tests (:func:`sidecrash.study.experiments.experiments_table`): dark squares.
     experiment_coefficients : pandas.DataFrame, optional
-        Their eq.-27 fit (:func:`sidecrash.riskfit.fit_coefficients_experiments`): a dark
+        Their eq.-27 fit (:func:`sidecrash.analysis.riskfit.fit_coefficients_experiments`): a dark
         dashed curve where fitted; the legend says why not otherwise.
     marks : pandas.DataFrame, optional
         Cited literature reference marks (:func:`sidecrash.literature.place_reference_points`):

@@ -233,7 +233,7 @@ def paper_vs_model(simulations: pd.DataFrame, coefficients: pd.DataFrame, delta_
     coefficients : pandas.DataFrame
         The fitted eq.-27 coefficients (with ``E_SI_data_min_kJ``/``E_SI_data_max_kJ``).
     delta_v : pandas.DataFrame, optional
-        The study's Table 6 (:func:`sidecrash.riskfit.delta_v_table`).
+        The study's Table 6 (:func:`sidecrash.analysis.delta_v.delta_v_table`).
     validation : pandas.DataFrame, optional
         The validation table of the parameter set (:func:`sidecrash.calibration.validate`);
         None: its targets are listed as not computed.
@@ -494,7 +494,7 @@ def write_paper_vs_model(simulations_path: str | Path, coefficients_path: str | 
                          csv_path: str | Path, html_path: str | Path,
                          validation_path: str | Path | None = None) -> pd.DataFrame:
     """Compute :func:`paper_vs_model` from the study files; write it as CSV and HTML (atomic)."""
-    from .riskfit import read_coefficients
+    from .analysis.riskfit import read_coefficients
 
     validation = pd.read_csv(validation_path) if validation_path else None
     table = paper_vs_model(pd.read_parquet(simulations_path), read_coefficients(coefficients_path),

@@ -213,7 +213,7 @@ def plot_field_risk(simulations: pd.DataFrame, path: str | Path, published: Mapp
     (not calibration targets; the field risk counts every body region, the model head and torso).
     """
     from .plotting import plt, save_figure
-    from .study import STATUS_COLUMN, STATUS_OK
+    from .columns import STATUS_COLUMN, STATUS_OK
 
     published = load_published() if published is None else published
     field = published["field"]

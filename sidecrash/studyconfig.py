@@ -41,6 +41,9 @@ __all__ = [
     "apply_schema",
     "check_config",
     "load_study_config",
+    "section_schema",
+    "section_defaults",
+    "check_section",
 ]
 
 #: The workflow's config schema (in a source checkout of sidecrash).
@@ -68,9 +71,9 @@ class CheckedConfig:
     Attributes
     ----------
     grid : pandas.DataFrame
-        The study grid (:func:`sidecrash.study.build_grid`).
+        The study grid (:func:`sidecrash.study.grid.build_grid`).
     experiment_files : list of str
-        Inputs of the experiments rule (:func:`sidecrash.study.experiment_input_files`).
+        Inputs of the experiments rule (:func:`sidecrash.study.experiments.experiment_input_files`).
     warnings : list of str
         Crash tests that cannot be read, when ``experiments.allow_failed_tests`` is true.
     """
@@ -175,9 +178,9 @@ def _check_model(prefix: str, scenario) -> None:
 
 
 def _point_name(row: Mapping[str, Any]) -> str:
-    from . import study
+    from .study.grid import AXIS_COLUMNS
 
-    values = ", ".join(f"{column}={row[column]:g}" for column in study.AXIS_COLUMNS if row.get(column) is not None)
+    values = ", ".join(f"{column}={row[column]:g}" for column in AXIS_COLUMNS if row.get(column) is not None)
     return f"study (grid point {values})"
 
 
@@ -202,20 +205,26 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
         The first problem, named by its config key (``study.base_scenario.occupant.risk_curves``,
         ``validation.params``, ``experiments.tests[0].nhtsa``, ...).
     """
-    from . import experiment, literature, nhtsa, riskfit, study
+    from . import experiment, literature, nhtsa
+    from .analysis import delta_v, riskfit
     from .calibration import load_spec
+    from .columns import SCENARIO_COLUMN
     from .scenario import Scenario
+    from .study import experiments as study_experiments
+    from .study.example import example_scenario
+    from .study.grid import build_grid
 
-    grid = study.build_grid(config["study"])
+    grid = build_grid(config["study"])
     base = Scenario.from_dict(config["study"]["base_scenario"])
     _check_model("study.base_scenario", base)
     for row in grid.to_dict(orient="records"):
         try:
-            _check_model("", Scenario.from_dict(json.loads(row[study.SCENARIO_COLUMN])))
+            _check_model("", Scenario.from_dict(json.loads(row[SCENARIO_COLUMN])))
         except InputError as exc:
             raise _prefixed(_point_name(row), exc) from None
-    riskfit.check_config(config["fit"], config["delta_v"])
-    _check_model("example.scenario", study.example_scenario(config["example"]["scenario"]))
+    riskfit.check_config(config["fit"])
+    delta_v.check_config(config["delta_v"])
+    _check_model("example.scenario", example_scenario(config["example"]["scenario"]))
 
     validation = config["validation"]
     try:
@@ -230,7 +239,7 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
         raise InputError(field_name, exc.value, exc.allowed) from None
 
     experiments = config["experiments"]
-    entries = study.check_experiments(experiments, cwd)  # also reads every metrics table
+    entries = study_experiments.check_experiments(experiments, cwd)  # also reads every metrics table
     warnings = []
     for entry in entries:
         if entry.kind != "nhtsa":
@@ -244,7 +253,7 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
                                  f"{exc.allowed} (or experiments.allow_failed_tests: true to record the test "
                                  "as failed and go on)") from None
             warnings.append(f"{name}: {exc} (recorded as failed: experiments.allow_failed_tests is true)")
-    files = study.experiment_input_files(experiments, cwd)
+    files = study_experiments.experiment_input_files(experiments, cwd)
     literature.check_config(config["plots"]["reference_points"])
     _check_side_tests(config["side_tests"], cwd)
     _check_uncertainty(config["uncertainty"])
@@ -281,6 +290,95 @@ def _check_uncertainty(config: Mapping[str, Any]) -> None:
     except InputError as exc:
         raise _prefixed("uncertainty", exc) from None
     _check_model("uncertainty", scenario)
+
+
+def section_schema(section: str, key: str | None = None) -> dict[str, Any]:
+    """The schema node of one config section (or of one key of it) as a schema of its own.
+
+    The root's ``$defs`` are kept, so that the node's ``$ref`` resolve. A section node requires
+    every key of the section: a section handed to the library from Python is complete (the
+    workflow fills in the defaults with :func:`apply_schema` first).
+
+    Parameters
+    ----------
+    section : str
+        ``study``, ``fit``, ``delta_v``, ...
+    key : str, optional
+        One key of the section (``min_tests_fit``): the node of that key alone.
+    """
+    from .schema import load_schema
+
+    root = load_schema(SCHEMA_PATH)
+    node = dict(root["properties"][section])
+    if key is not None:
+        node = dict(node["properties"][key])
+    elif "properties" in node:
+        node["required"] = list(node["properties"])
+    node["$defs"] = root.get("$defs", {})
+    return node
+
+
+def section_defaults(section: str) -> dict[str, Any]:
+    """The schema's defaults of one config section (``section_defaults("fit")["cov_type"]``)."""
+    from .schema import defaults
+
+    return defaults(section_schema(section))
+
+
+def _resolve(node: Mapping[str, Any], root: Mapping[str, Any]) -> Mapping[str, Any]:
+    """A node with its local ``$ref`` merged in (the node's own keys win)."""
+    ref = node.get("$ref")
+    if not isinstance(ref, str) or not ref.startswith("#/$defs/"):
+        return node
+    return {**_resolve(root["$defs"][ref[len("#/$defs/"):]], root), **node}
+
+
+def _node_at(node: Mapping[str, Any], parts: Sequence[str], root: Mapping[str, Any]) -> Mapping[str, Any]:
+    for part in parts:
+        node = _resolve(node, root)
+        node = node.get("items", {}) if part.isdigit() else (node.get("properties") or {}).get(part, {})
+    return _resolve(node, root)
+
+
+def _value_at(value: Any, parts: Sequence[str]) -> Any:
+    for part in parts:
+        value = value[int(part)] if part.isdigit() else value[part]
+    return value
+
+
+def check_section(value: Any, section: str, key: str | None = None) -> None:
+    """Validate a config section (or one key of it) with its schema node, in the house wording.
+
+    :func:`sidecrash.schema.validate` gives the first violation; here it is named as the
+    library's checks name it: a list item as ``section.key[k]``, an item of a list of
+    enumerated choices as the list, a key missing from a nested mapping (``{min, max, step}``)
+    as that mapping.
+
+    Raises
+    ------
+    InputError
+        ``section.key: got <value>; allowed: <what the schema allows>``.
+    """
+    from .schema import validate
+
+    node = section_schema(section, key)
+    where = section if key is None else f"{section}.{key}"
+    try:
+        validate(value, node, where)
+    except InputError as exc:
+        parts = exc.field[len(where) + 1:].split(".") if exc.field.startswith(where + ".") else []
+        bad, allowed = exc.value, exc.allowed
+        if exc.value is None and exc.allowed.endswith("(the key is required)") and len(parts) >= 2:
+            parts = parts[:-1]
+            bad = _value_at(value, parts)
+            keys = _node_at(node, parts, node).get("required", [])
+            allowed = "a mapping with exactly the keys: " + ", ".join(keys)
+        elif parts and parts[-1].isdigit() and "enum" in _node_at(node, parts, node):
+            parts = parts[:-1]
+            bad = _value_at(value, parts)
+            allowed = f"a list of values, each {exc.allowed}"
+        field_name = where + "".join(f"[{p}]" if p.isdigit() else f".{p}" for p in parts)
+        raise InputError(field_name, bad, allowed) from None
 
 
 def load_study_config(paths: Sequence[str | Path], overrides: Mapping[str, Any] | None = None,

@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from . import riskfit
+from .analysis import riskfit
 from .atomic import atomic_write_csv, atomic_write_parquet
 from .errors import InputError
 from .params import load_parameter_set
@@ -274,7 +274,7 @@ def run_design_chunk(frame: pd.DataFrame, chunk: int, chunk_size: int) -> pd.Dat
     """Simulate rows ``chunk * chunk_size ...`` of a design (:func:`sidecrash.simulate_many`,
     in this process); a failing row is recorded with its error."""
     from .batch import simulate_many
-    from .study import ERROR_COLUMN, STATUS_COLUMN
+    from .columns import ERROR_COLUMN, STATUS_COLUMN
 
     rows = frame.iloc[int(chunk) * int(chunk_size):(int(chunk) + 1) * int(chunk_size)]
     if rows.empty:
@@ -309,7 +309,7 @@ def sobol_indices(problem: Mapping[str, Any], y: np.ndarray, seed: int, bootstra
 
 def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataFrame:
     """Sobol indices of every :data:`SENSITIVITY_OUTPUTS` from the sensitivity rows of a run."""
-    from .study import STATUS_COLUMN, STATUS_OK
+    from .columns import STATUS_COLUMN, STATUS_OK
 
     inputs = load_inputs(config["inputs"])
     problem = salib_problem(inputs)
@@ -333,7 +333,7 @@ def draw_fits(runs: pd.DataFrame, fit: Mapping[str, Any]) -> pd.DataFrame:
     Columns: ``draw``, ``region``, ``ais_level``, ``a``, ``b``, ``n``, ``E_SI_min_kJ``,
     ``E_SI_max_kJ`` (the span of the draw's data in the fit interval).
     """
-    from .study import STATUS_COLUMN, STATUS_OK
+    from .columns import STATUS_COLUMN, STATUS_OK
 
     rows = runs.loc[(runs["kind"] == "bands") & (runs[STATUS_COLUMN] == STATUS_OK)]
     lo, hi = float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"])
@@ -456,7 +456,7 @@ def sufficiency_test(simulations: pd.DataFrame, fit: Mapping[str, Any]) -> pd.Da
     import statsmodels.api as sm
     from scipy import stats
 
-    from .study import STATUS_COLUMN, STATUS_OK
+    from .columns import STATUS_COLUMN, STATUS_OK
 
     ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK].copy()
     ok["mass_ratio"] = mass_ratio(ok)
@@ -588,7 +588,7 @@ def plot_sensitivity(table: pd.DataFrame, path: str | Path, dpi: int = 150) -> P
 def plot_sufficiency(simulations: pd.DataFrame, tests: pd.DataFrame, path: str | Path, dpi: int = 150) -> Path:
     """Figure: torso AIS3+ risk against E_SI coloured by the mass ratio, with the F-test result."""
     from .plotting import plt, save_figure
-    from .study import STATUS_COLUMN, STATUS_OK
+    from .columns import STATUS_COLUMN, STATUS_OK
 
     ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK]
     ratio = mass_ratio(ok)

@@ -8,8 +8,9 @@ import pandas as pd
 import pytest
 
 import sidecrash
-from sidecrash import study
+from sidecrash.columns import ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_FAILED, STATUS_OK
 from sidecrash.errors import InputError
+from sidecrash.study.grid import scenario_id
 
 SCENARIOS = [sidecrash.Scenario.default(striking__speed_kmh=v, occupant__enabled=False) for v in (30.0, 45.0, 60.0)]
 
@@ -20,11 +21,11 @@ def in_process():
 
 
 def test_rows_are_the_single_simulations_in_order(in_process):
-    assert list(in_process[study.STATUS_COLUMN]) == [study.STATUS_OK] * 3
+    assert list(in_process[STATUS_COLUMN]) == [STATUS_OK] * 3
     for row, scenario in zip(in_process.to_dict(orient="records"), SCENARIOS):
         single = sidecrash.simulate(scenario).summary
-        assert row[study.ID_COLUMN] == study.scenario_id(scenario)
-        assert sidecrash.Scenario.from_dict(json.loads(row[study.SCENARIO_COLUMN])).to_dict() == scenario.to_dict()
+        assert row[ID_COLUMN] == scenario_id(scenario)
+        assert sidecrash.Scenario.from_dict(json.loads(row[SCENARIO_COLUMN])).to_dict() == scenario.to_dict()
         assert {k: row[k] for k in single} == single
     # E_SI grows with the striking speed (the order of the input is kept).
     assert np.all(np.diff(in_process["E_SI_kJ"]) > 0)
@@ -38,11 +39,11 @@ def test_process_pool_gives_the_same_table(in_process):
 def test_failures_are_recorded_not_raised():
     items = [SCENARIOS[0], {"striking": {"speed_kmh": -5.0}}, "not a scenario", {"impact": {"offset_m": 9.0}}]
     table = sidecrash.simulate_many(items, processes=1)
-    assert list(table[study.STATUS_COLUMN]) == [study.STATUS_OK] + [study.STATUS_FAILED] * 3
-    assert table[study.ERROR_COLUMN].iloc[0] is None
-    assert "striking.speed_kmh" in table[study.ERROR_COLUMN].iloc[1]
-    assert "a Scenario or a mapping" in table[study.ERROR_COLUMN].iloc[2]
-    assert "impact.offset_m" in table[study.ERROR_COLUMN].iloc[3]
+    assert list(table[STATUS_COLUMN]) == [STATUS_OK] + [STATUS_FAILED] * 3
+    assert table[ERROR_COLUMN].iloc[0] is None
+    assert "striking.speed_kmh" in table[ERROR_COLUMN].iloc[1]
+    assert "a Scenario or a mapping" in table[ERROR_COLUMN].iloc[2]
+    assert "impact.offset_m" in table[ERROR_COLUMN].iloc[3]
     assert table["E_SI_kJ"].iloc[1:].isna().all() and table["E_SI_kJ"].iloc[0] > 0
 
 

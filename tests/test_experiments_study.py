@@ -28,7 +28,10 @@ from matplotlib.collections import PathCollection
 from matplotlib.patches import Rectangle
 from scipy.special import expit
 
-from sidecrash import experiment, literature, plotting, riskfit, study
+from sidecrash import experiment, literature, plotting
+from sidecrash.analysis import delta_v, energy_balance, riskfit
+from sidecrash.study import experiments as study
+from sidecrash.study.grid import INPUT_COLUMNS
 from sidecrash.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -107,7 +110,7 @@ def test_experiments_table_from_a_synthetic_metrics_table(tmp_path, default_resu
     np.testing.assert_allclose(stored["P_torso_AIS3"], expit(-1.4 + 0.021 * TEST_E_SI), rtol=1e-12)
     # same column names as the study table: its summary and input columns (plus source and the
     # bookkeeping columns)
-    assert set(study.EXPERIMENT_METRICS) <= set(default_result.summary) | set(study.INPUT_COLUMNS)
+    assert set(study.EXPERIMENT_METRICS) <= set(default_result.summary) | set(INPUT_COLUMNS)
     # the table written twice is byte-identical
     study.write_experiments([{"table": "synthetic.csv"}], tmp_path / "again.parquet", cwd=tmp_path)
     assert (tmp_path / "again.parquet").read_bytes() == out.read_bytes()
@@ -120,8 +123,8 @@ def test_empty_experiments_give_an_empty_table_with_the_columns(tmp_path):
     assert [*study.EXPERIMENT_COLUMNS, *study.EXPERIMENT_METRICS] == list(stored.columns[:-1])
     coefficients = riskfit.fit_coefficients_experiments(stored, riskfit.DEFAULT_FIT, 5)
     assert (coefficients["status"] == riskfit.FIT_TOO_FEW).all() and (coefficients["n"] == 0).all()
-    table = study.energy_balance_comparison(synthetic_simulations(), stored)
-    assert list(table.columns) == list(study.ENERGY_BALANCE_COLUMNS) and table.empty
+    table = energy_balance.energy_balance_comparison(synthetic_simulations(), stored)
+    assert list(table.columns) == list(energy_balance.ENERGY_BALANCE_COLUMNS) and table.empty
 
 
 def test_yaml_table_without_E_SI_gets_it_from_eq_2(tmp_path):
@@ -233,10 +236,10 @@ def test_synthetic_table_flows_through_the_fit_and_the_table_5_comparison(tmp_pa
     study.write_experiments([{"table": "synthetic.csv"}], tmp_path / "experiments.parquet", cwd=tmp_path)
     riskfit.write_fit_experiments(tmp_path / "experiments.parquet", riskfit.DEFAULT_FIT, 5, tmp_path / "coef.csv")
     assert (pd.read_csv(tmp_path / "coef.csv")["status"] == riskfit.FIT_FITTED).all()
-    study.write_energy_balance_comparison(tmp_path / "simulations.parquet", tmp_path / "experiments.parquet", 250.0,
+    energy_balance.write_energy_balance_comparison(tmp_path / "simulations.parquet", tmp_path / "experiments.parquet", 250.0,
                                           tmp_path / "table5.csv")
     table = pd.read_csv(tmp_path / "table5.csv", keep_default_na=False, na_values=[""])
-    assert list(table.columns) == list(study.ENERGY_BALANCE_COLUMNS)
+    assert list(table.columns) == list(energy_balance.ENERGY_BALANCE_COLUMNS)
     assert len(table) == len(energies)
     inside = table.iloc[:TEST_E_SI.size]
     # the tests' own balance
@@ -253,27 +256,6 @@ def test_synthetic_table_flows_through_the_fit_and_the_table_5_comparison(tmp_pa
     below, heavy = table.iloc[-2], table.iloc[-1]
     assert math.isnan(below["model_E_KB_star_kJ"]) and "not extrapolated" in below["notes"]
     assert math.isnan(heavy["model_struck_mass_kg"]) and "no mass class" in heavy["notes"]
-
-
-def test_table_5_interpolates_between_scenarios_of_the_class():
-    sims = pd.DataFrame({"status": "ok", "struck_mass_kg": 1500.0, "E_SI_kJ": [50.0, 100.0, 100.0, 200.0],
-                         "E_KB0_kJ": 0.0, "E_KB_END_kJ": [30.0, 40.0, 50.0, 60.0], "W_DB_kJ": [20.0, 60.0, 50.0, 140.0],
-                         "W_DA_kJ": [5.0, 10.0, 12.0, 20.0]})
-    tests = pd.DataFrame({"experiment": [0, 1], "status": "ok", "source": "SYNTHETIC", "struck_mass_kg": [1500.0, np.nan],
-                          "E_SI_kJ": [75.0, 150.0], "E_KB0_kJ": 0.0, "E_KB_END_kJ": [30.0, 60.0], "W_DB_kJ": [45.0, 90.0],
-                          "W_DA_kJ": [8.0, np.nan]})
-    table = study.energy_balance_comparison(sims, tests)
-    # equal E_SI averaged (100 kJ: E_KB* 45, W_DB 55, W_DA 11), then linear in E_SI
-    assert table["model_E_KB_star_kJ"].tolist() == pytest.approx([37.5, 52.5])
-    assert table["model_W_DB_kJ"].tolist() == pytest.approx([37.5, 97.5])
-    assert table["model_W_DAB_kJ"].tolist() == pytest.approx([37.5 + 8.0, 97.5 + 15.5])
-    assert table["W_DAB_kJ"].iloc[0] == 53.0 and table["diff_W_DAB_kJ"].iloc[0] == pytest.approx(45.5 - 53.0)
-    assert "struck mass not given" in table["notes"].iloc[1]
-    # a test that could not be derived is listed with its error
-    failed = pd.DataFrame({"experiment": [0], "status": "failed", "error": "InputError: no lateral acceleration",
-                           "source": "nhtsa v1", "E_SI_kJ": np.nan})
-    row = study.energy_balance_comparison(sims, pd.concat([failed, tests.assign(experiment=[1, 2])])).iloc[0]
-    assert row["notes"] == "test not derived: InputError: no lateral acceleration" and math.isnan(row["E_SI_kJ"])
 
 
 # --------------------------------------------------------------------------------------------
@@ -345,10 +327,10 @@ def test_ref_22_placement_matches_an_independent_computation_from_the_wdb_fit(tm
     assert (ref22["risk_low"] == 0.05).all() and (ref22["risk_high"] == 0.13).all()
     assert (ref22["W_DB_fit_struck_mass_kg"] == 1500.0).all() and (ref22["W_DB_fit_n"] == 16).all()
     assert not ref22["extrapolated"].any()
-    # the same numbers as the study's Table 6 (riskfit.delta_v_table)
+    # the same numbers as the study's Table 6 (delta_v.delta_v_table)
     coefficients = pd.DataFrame({"region": ["head", "torso"], "ais_level": [4, 4], "a": [-10.0, -2.5], "b": [0.04, 0.02],
                                  "E_SI_min_kJ": 30.0, "E_SI_max_kJ": 350.0})
-    table6 = riskfit.delta_v_table(sims, coefficients, riskfit.DEFAULT_DELTA_V)
+    table6 = delta_v.delta_v_table(sims, coefficients, delta_v.DEFAULT_DELTA_V)
     np.testing.assert_allclose(table6["E_SI_kJ"], e_si, rtol=1e-9)
     with pytest.raises(InputError, match="delta_v_wdb"):
         literature.place_reference_points("literature_reference_points")  # ref. [22] needs the study

@@ -17,7 +17,8 @@ import pytest
 import yaml
 
 import nhtsa_synthetic as syn
-from sidecrash import fetch, study
+from sidecrash import fetch
+from sidecrash.study import experiments as study
 from sidecrash.errors import InputError
 from test_fetch import _closed_port, _serve, server  # noqa: F401 - the loopback server fixture
 

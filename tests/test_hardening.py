@@ -19,10 +19,15 @@ import pandas as pd
 import pytest
 
 import sidecrash
-from sidecrash import limits, study, studyconfig, yamlio
+from sidecrash import limits, studyconfig, yamlio
 from sidecrash.cli import main
 from sidecrash.errors import EXIT_BAD_INPUT, InputError
+from sidecrash.columns import STATUS_FAILED
 from sidecrash.simulation import build_model
+from sidecrash.study.experiments import write_experiments
+from sidecrash.study.gather import DAMAGED_FOLDER, checksum_path, damaged_chunks, read_chunk, write_simulations
+from sidecrash.study.grid import DEFAULT_STUDY, build_grid, chunk_label, n_chunks, write_grid
+from sidecrash.study.runner import run_chunk, write_chunk
 
 from test_experiment import write_side_test
 
@@ -208,20 +213,19 @@ def _fake_simulate(scenario):
 
 
 @pytest.fixture()
-def chunk_files(tmp_path, monkeypatch):
+def chunk_files(tmp_path):
     """A small grid, its chunks written and gathered: (grid, grid path, chunk paths, output)."""
-    monkeypatch.setattr(sidecrash, "simulate", _fake_simulate)
-    cfg = copy.deepcopy(study.DEFAULT_STUDY)
+    cfg = copy.deepcopy(DEFAULT_STUDY)
     cfg.update(striking_speed_kmh={"min": 30.0, "max": 60.0, "step": 10.0},
                striking_mass_kg={"min": 1500.0, "max": 1500.0, "step": 1.0}, chunk_size=2)
-    grid = study.build_grid(cfg)
+    grid = build_grid(cfg)
     (tmp_path / "chunks").mkdir()
-    study.write_grid(grid, tmp_path / "grid.json")
-    paths = [tmp_path / "chunks" / f"chunk_{study.chunk_label(k)}.parquet" for k in range(study.n_chunks(grid))]
+    write_grid(grid, tmp_path / "grid.json")
+    paths = [tmp_path / "chunks" / f"chunk_{chunk_label(k)}.parquet" for k in range(n_chunks(grid))]
     for k, path in enumerate(paths):
-        study.write_chunk(tmp_path / "grid.json", k, path)
+        write_chunk(tmp_path / "grid.json", k, path, simulate=_fake_simulate)
     output = tmp_path / "simulations.parquet"
-    study.write_simulations(tmp_path / "grid.json", paths, output)
+    write_simulations(tmp_path / "grid.json", paths, output)
     return grid, tmp_path / "grid.json", paths, output
 
 
@@ -238,22 +242,22 @@ def test_case_05_truncated_chunk_is_named_on_gather_and_moved_aside(chunk_files)
     good = output.read_bytes()
     _truncate_keeping_mtime(paths[1])
     with pytest.raises(InputError) as exc:
-        study.write_simulations(grid_path, paths, output)
+        write_simulations(grid_path, paths, output)
     assert str(paths[1]) in str(exc.value) and "rebuilds it" in str(exc.value)
     assert output.read_bytes() == good  # the good output is not touched
-    assert not paths[1].exists() and (paths[1].parent.parent / study.DAMAGED_FOLDER / paths[1].name).exists()
+    assert not paths[1].exists() and (paths[1].parent.parent / DAMAGED_FOLDER / paths[1].name).exists()
     assert all(p.exists() for p in paths if p != paths[1])
     # the next run rebuilds the chunk and gathers the same table
-    study.write_chunk(grid_path, 1, paths[1])
-    study.write_simulations(grid_path, paths, output)
+    write_chunk(grid_path, 1, paths[1], simulate=_fake_simulate)
+    write_simulations(grid_path, paths, output)
     assert output.read_bytes() == good
 
 
 def test_case_05_damage_is_found_before_the_dag_even_with_the_mtime_kept(chunk_files):
     grid, _, paths, _ = chunk_files
-    assert study.damaged_chunks(grid, paths) == {}
+    assert damaged_chunks(grid, paths) == {}
     _truncate_keeping_mtime(paths[0])
-    damaged = study.damaged_chunks(grid, paths)
+    damaged = damaged_chunks(grid, paths)
     assert list(damaged) == [paths[0]] and "checksum" in damaged[paths[0]]
 
 
@@ -261,25 +265,25 @@ def test_case_05_chunk_that_does_not_match_the_grid(chunk_files):
     grid, _, paths, _ = chunk_files
     frame = pd.read_parquet(paths[0]).iloc[:1]
     frame.to_parquet(paths[0])
-    study.checksum_path(paths[0]).unlink()  # no checksum: the content is checked against the grid
+    checksum_path(paths[0]).unlink()  # no checksum: the content is checked against the grid
     with pytest.raises(InputError, match="1 rows"):
-        study.read_chunk(grid, paths[0])
-    assert paths[0] in study.damaged_chunks(grid, paths)
+        read_chunk(grid, paths[0])
+    assert paths[0] in damaged_chunks(grid, paths)
 
 
 def test_case_05_chunk_holding_another_chunks_rows(chunk_files):
     grid, _, paths, _ = chunk_files
     paths[1].write_bytes(paths[0].read_bytes())
-    study.checksum_path(paths[1]).unlink()
-    assert study.damaged_chunks(grid, paths) == {paths[1]: "rows of chunks [0]"}
+    checksum_path(paths[1]).unlink()
+    assert damaged_chunks(grid, paths) == {paths[1]: "rows of chunks [0]"}
 
 
 def test_case_05_chunk_without_the_columns(chunk_files):
     grid, _, paths, _ = chunk_files
     pd.DataFrame({"x": [1.0]}).to_parquet(paths[0])
-    study.checksum_path(paths[0]).unlink()
+    checksum_path(paths[0]).unlink()
     with pytest.raises(InputError, match="no column scenario_id"):
-        study.read_chunk(grid, paths[0])
+        read_chunk(grid, paths[0])
 
 
 # --------------------------------------------------------------------------------------------
@@ -379,10 +383,10 @@ def test_case_08_a_test_that_cannot_be_derived_fails_the_rule_unless_allowed(tmp
     frontal = write_side_test(tmp_path / "frontal", tstcfn="VTB").parent
     out = tmp_path / "experiments.parquet"
     with pytest.raises(InputError, match=r"experiments.tests\[0\]"):
-        study.write_experiments([{"nhtsa": str(frontal)}], out)
+        write_experiments([{"nhtsa": str(frontal)}], out)
     assert not out.exists()
-    frame = study.write_experiments([{"nhtsa": str(frontal)}], out, allow_failed=True)
-    assert frame["status"].tolist() == [study.STATUS_FAILED]
+    frame = write_experiments([{"nhtsa": str(frontal)}], out, allow_failed=True)
+    assert frame["status"].tolist() == [STATUS_FAILED]
 
 
 # --------------------------------------------------------------------------------------------
@@ -527,7 +531,7 @@ def test_case_13_no_scenario_says_what_to_give(tmp_path, capsys):
 
 def test_case_13_energy_outcome_explains_nan_bounds(capsys, monkeypatch):
     import sidecrash.commands.energy as energy_command
-    import sidecrash.reconstruct as reconstruct
+    import sidecrash.analysis.reconstruct as reconstruct
 
     # An outcome that does not bound the energy from above: the estimate is the range's end.
     result = {"E_SI_kJ": 350.0, "E_SI_low_kJ": 200.0, "E_SI_high_kJ": float("nan"),
@@ -556,12 +560,11 @@ def test_case_13_no_collision_is_said_not_reported_as_zero_risk(tmp_path, capsys
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["collision"] is False
     assert not limits.collision_happened(summary)
     # in the study the scenario is a failed row with that reason, not a risk at 0 mm
-    monkeypatch.setattr(sidecrash, "simulate", no_contact)
-    cfg = copy.deepcopy(study.DEFAULT_STUDY)
+    cfg = copy.deepcopy(DEFAULT_STUDY)
     cfg.update(striking_speed_kmh={"min": 40.0, "max": 40.0, "step": 1.0},
                striking_mass_kg={"min": 1500.0, "max": 1500.0, "step": 1.0})
-    row = study.run_chunk(study.build_grid(cfg), 0).summary.iloc[0]
-    assert row["status"] == study.STATUS_FAILED and "no collision" in row["error"]
+    row = run_chunk(build_grid(cfg), 0, simulate=no_contact).summary.iloc[0]
+    assert row["status"] == STATUS_FAILED and "no collision" in row["error"]
 
 
 def test_case_13_a_real_collision_says_so(tmp_path, capsys):

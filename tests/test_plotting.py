@@ -11,7 +11,8 @@ from matplotlib.collections import PathCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 
-from sidecrash import animation, plotting, riskfit
+from sidecrash import animation, plotting
+from sidecrash.analysis import riskfit
 
 #: E_SI span of the synthetic study's scenarios [kJ] (the fit window is 30-350 kJ).
 DATA_LO_kJ, DATA_HI_kJ = 31.0, 155.0

@@ -28,7 +28,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from sidecrash import study
+from sidecrash.study import grid
 
 pytestmark = pytest.mark.slow
 
@@ -139,7 +139,7 @@ def test_chunks_are_grouped_into_few_cluster_jobs(tmp_path, configs, overrides):
     for name in configs:
         for section, values in yaml.safe_load((work / name).read_text()).items():
             config.setdefault(section, {}).update(values)
-    n_chunks = study.n_chunks(study.build_grid(config["study"]))
+    n_chunks = grid.n_chunks(grid.build_grid(config["study"]))
     assert (n_chunks == 4) if configs == ["config/ci.yaml"] else (n_chunks > 100)
     args = ["--configfile", *configs]
     assert _group_jobs(work, *args) == math.ceil(n_chunks / _chunks_per_job())

@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sidecrash import riskfit, uncertainty
+from sidecrash import uncertainty
+from sidecrash.analysis import riskfit
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
 

@@ -31,7 +31,13 @@ import yaml
 from PIL import Image
 
 import sidecrash
-from sidecrash import animation, literature, plotting, provenance, reporting, riskfit, study
+from sidecrash import animation, literature, plotting, provenance, reporting
+from sidecrash.analysis import delta_v, riskfit
+from sidecrash.analysis.energy_balance import ENERGY_BALANCE_COLUMNS
+from sidecrash.columns import STATUS_OK
+from sidecrash.study.experiments import EXPERIMENT_METRICS
+from sidecrash.study.gather import DAMAGED_FOLDER
+from sidecrash.study.grid import INPUT_COLUMNS
 
 pytestmark = pytest.mark.slow
 
@@ -95,12 +101,12 @@ def clean_run(tmp_path_factory):
 def test_simulations_table(clean_run):
     frame = pd.read_parquet(clean_run / "results" / "ci" / "simulations.parquet")
     assert len(frame) == CI_SCENARIOS
-    assert list(frame.columns[:len(study.INPUT_COLUMNS)]) == list(study.INPUT_COLUMNS)
+    assert list(frame.columns[:len(INPUT_COLUMNS)]) == list(INPUT_COLUMNS)
     for column in ("status", "error", "scenario_json", "E_SI_kJ", "W_DB_kJ", "W_DB_B3_kJ", "E_KB_END_kJ",
                    "W_DA_kJ", "W_TAB_kJ", "W_FB_kJ", "HIC36", "rib_deflection_mm", "P_head_AIS2",
                    "P_head_AIS4", "P_torso_AIS3", "P_torso_AIS4", "P_joint_AIS4"):
         assert column in frame.columns, column
-    assert (frame["status"] == study.STATUS_OK).all(), frame.loc[frame["status"] != study.STATUS_OK, "error"].tolist()
+    assert (frame["status"] == STATUS_OK).all(), frame.loc[frame["status"] != STATUS_OK, "error"].tolist()
     assert frame["scenario_id"].is_unique
     assert sorted(frame["chunk"].unique()) == list(range(CI_CHUNKS))
     # NaN is allowed only where it means "did not happen": event times and the restitution
@@ -226,19 +232,19 @@ def test_paper_vs_model_table(clean_run):
 def test_experiment_outputs_without_tests(clean_run):
     results = clean_run / "results" / "ci"
     experiments = pd.read_parquet(results / "experiments.parquet")
-    assert experiments.empty and set(study.EXPERIMENT_METRICS) <= set(experiments.columns)
+    assert experiments.empty and set(EXPERIMENT_METRICS) <= set(experiments.columns)
     fit = pd.read_csv(results / "risk_coefficients_experiments.csv")
     assert len(fit) == 5 and (fit["status"] == riskfit.FIT_TOO_FEW).all() and fit["reason"].str.len().gt(0).all()
     table5 = pd.read_csv(results / "energy_balance_comparison.csv")
-    assert table5.empty and list(table5.columns) == list(study.ENERGY_BALANCE_COLUMNS)
+    assert table5.empty and list(table5.columns) == list(ENERGY_BALANCE_COLUMNS)
     marks = literature.read_reference_marks(results / "literature_reference_marks.csv")
     assert set(marks["reference"]) == {22, 28} and marks["label"].str.contains("not a measurement").all()
     assert (marks.loc[marks["reference"] == 28, "E_SI_low_kJ"] == 75.0).all()
     ref22 = marks.loc[marks["reference"] == 22]
     # ref. [22] sits where Table 6 puts 32-40 km/h; the committed Table 6 gives no value beyond the
     # model data, the mark is placed there anyway and flagged extrapolated (it is a citation)
-    table6 = riskfit.delta_v_table(pd.read_parquet(results / "simulations.parquet"),
-                                   pd.read_csv(results / "risk_coefficients.csv"), riskfit.DEFAULT_DELTA_V,
+    table6 = delta_v.delta_v_table(pd.read_parquet(results / "simulations.parquet"),
+                                   pd.read_csv(results / "risk_coefficients.csv"), delta_v.DEFAULT_DELTA_V,
                                    extrapolate=True)
     np.testing.assert_allclose(ref22["E_SI_low_kJ"], table6["E_SI_kJ"].min(), rtol=1e-9)
     np.testing.assert_allclose(ref22["E_SI_high_kJ"], table6["E_SI_kJ"].max(), rtol=1e-9)
@@ -356,7 +362,7 @@ def test_damaged_and_deleted_intermediates_are_rebuilt(clean_run, tmp_path):
     proc = _snakemake(work, *CI_ARGS)
     output = proc.stdout + proc.stderr
     assert f"Damaged results/ci/chunks/{damaged.name}" in output
-    assert (work / "results" / "ci" / study.DAMAGED_FOLDER / damaged.name).exists()
+    assert (work / "results" / "ci" / DAMAGED_FOLDER / damaged.name).exists()
     assert damaged.exists() and deleted.exists() and (work / "results" / "ci" / "example" / "summary.json").exists()
     for name in COMPARED:
         assert (work / name).read_bytes() == (clean_run / name).read_bytes(), name

@@ -3,7 +3,7 @@
 Forward: the risk of each body region and AIS level at a side impact energy E_SI, with a
 confidence band. Inverse: the E_SI implied by a risk, or by the injuries observed on an occupant.
 
-All functions take the coefficient table of :mod:`sidecrash.riskfit`
+All functions take the coefficient table of :mod:`sidecrash.analysis.riskfit`
 (``results/risk_coefficients.csv``: region, ais_level, a, b, their standard errors, the
 covariance ``cov_ab`` and the fitted E_SI range), vectorise over energies or risks, and refuse
 energies or risks outside the fitted range (the E_SI the fitted scenarios span) with a clear
@@ -28,7 +28,7 @@ from scipy.optimize import brentq, minimize_scalar
 from scipy.special import expit, logit
 from scipy.stats import chi2, norm
 
-from .errors import InputError
+from ..errors import InputError
 
 __all__ = ["risk_at_energy", "energy_from_risk", "energy_from_outcomes", "REQUIRED_COLUMNS"]
 

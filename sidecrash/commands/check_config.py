@@ -31,7 +31,7 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``sidecrash check-config``."""
-    from ..study import n_chunks
+    from ..study.grid import n_chunks
     from ..studyconfig import check_config, load_study_config
 
     config = load_study_config(args.configfiles, schema=args.schema)

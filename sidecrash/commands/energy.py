@@ -35,7 +35,7 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``sidecrash energy``."""
-    from ..reconstruct import energy_from_outcomes, energy_from_risk
+    from ..analysis.reconstruct import energy_from_outcomes, energy_from_risk
 
     table = read_table(args.coefficients)
     if args.from_risk:

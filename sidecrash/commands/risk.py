@@ -46,7 +46,7 @@ def read_bands(path: Path):
 
 def read_table(path: Path):
     """The coefficient table, or one InputError telling how to make it."""
-    from ..riskfit import read_coefficients
+    from ..analysis.riskfit import read_coefficients
 
     if not path.exists():
         raise InputError("--coefficients", str(path), "an existing coefficient table (run `make study` first, "
@@ -70,7 +70,7 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``sidecrash risk``."""
-    from ..reconstruct import risk_at_energy
+    from ..analysis.reconstruct import risk_at_energy
 
     table = risk_at_energy(read_table(args.coefficients), args.esi, args.confidence, extrapolate=args.extrapolate)
     if not args.extrapolate:

@@ -1,4 +1,4 @@
-"""The parameter study of the paper's section 2.4: a grid of collisions, run in chunks, gathered.
+"""The study grid of the paper's section 2.4: every collision of the study, with a stable id.
 
 The grid crosses the striking car's speed [km/h] and mass [kg] (ranges with steps), a list of
 struck-car masses [kg] and optional lists of impact offset [m], impact angle [deg] and road
@@ -10,14 +10,11 @@ struck car's list).
 
 Every kept point is a full :class:`~sidecrash.scenario.Scenario`; its id is a short hash of the
 scenario's canonical JSON, so it does not depend on the grid it belongs to, on the chunking, or
-on the run. The points are sorted by their axis values and cut into chunks of ``chunk_size``;
-:func:`run_chunk` simulates one chunk, recording a scenario that raises (any exception) as a
-row with ``status = "failed"`` and the error text, without spoiling the others. :func:`gather`
-joins the chunks into one table, one row per scenario, with the inputs and the full summary.
+on the run. The points are sorted by their axis values and cut into chunks of ``chunk_size``
+(one job each: :mod:`sidecrash.study.runner`; joined again by :mod:`sidecrash.study.gather`).
 
-Configuration (the ``study`` section of the workflow's config; the JSON schema in
-``workflow/schemas/config.schema.yaml`` documents the same keys with the same defaults as
-:data:`DEFAULT_STUDY`):
+Configuration: the ``study`` section of the workflow's config, whose keys, ranges and defaults
+(:data:`DEFAULT_STUDY`) are stated once, in ``workflow/schemas/config.schema.yaml``:
 
 ``base_scenario``
     Nested overrides of :data:`sidecrash.scenario.DEFAULT_SCENARIO` applied to every point
@@ -34,104 +31,45 @@ Configuration (the ``study`` section of the workflow's config; the JSON schema i
     Scenarios per chunk (one Snakemake job each).
 ``timeseries``
     Keep the per-scenario time histories (a partitioned Parquet dataset).
-
-Crash tests beside the model (the ``experiments`` section, :data:`DEFAULT_EXPERIMENTS`):
-:func:`check_experiments` checks the list of tests (``{nhtsa: path, options: {...}}`` for an
-NHTSA download read by :func:`sidecrash.experiment.metrics_from_test`, ``{nhtsa_test: N,
-format: ev5|uds|iso, options: {...}}`` for a test by number in the cache of
-:mod:`sidecrash.fetch`, fetched when ``experiments.fetch`` is true, ``{table: path}`` for a
-table of already-derived metrics read by :func:`sidecrash.experiment.metrics_table`; relative
-paths resolved against the working directory); :func:`experiments_table` derives one row per
-test under the simulation summary's column names (``results/experiments.parquet``);
-:func:`energy_balance_comparison` sets each test's E_SI, E_KB* and W_DB beside the model's at
-the same E_SI (the paper's Table 5).
 """
 from __future__ import annotations
 
 import copy
 import hashlib
 import json
-import logging
 import math
-import os
-import time
-import traceback
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
-import sidecrash
-
-from .columns import (CHUNK_COLUMN, ERROR_COLUMN, ID_COLUMN, IMPACT_ENERGY_kJ, NOTES_COLUMN, SCENARIO_COLUMN,
-                      STATUS_COLUMN, STATUS_FAILED, STATUS_OK)
-from .atomic import atomic_write_json, atomic_write_parquet, atomic_write_text
-from .energy import translational_energy_kJ
-from .errors import InputError
-from .limits import NO_COLLISION, collision_happened
-from .params import load_parameter_set
-from .schema import finite_number, require_keys
-from .scenario import DEFAULT_SCENARIO, Scenario
+from ..atomic import atomic_write_json
+from ..columns import CHUNK_COLUMN, ID_COLUMN, IMPACT_ENERGY_kJ, SCENARIO_COLUMN
+from ..energy import translational_energy_kJ
+from ..errors import InputError
+from ..params import load_parameter_set
+from ..scenario import Scenario
+from ..studyconfig import check_section, section_defaults
 
 __all__ = [
     "DEFAULT_STUDY",
     "AXES",
     "AXIS_COLUMNS",
+    "ENERGY_COLUMN",
     "INPUT_COLUMNS",
-    "STATUS_OK",
-    "STATUS_FAILED",
-    "ChunkResult",
     "scenario_id",
     "canonical_json",
-    "impact_energy_kJ",
     "build_grid",
     "n_chunks",
     "chunk_label",
     "write_grid",
     "read_grid",
-    "run_chunk",
-    "write_chunk",
-    "gather",
-    "write_simulations",
-    "read_chunk",
-    "damaged_chunks",
-    "quarantine",
-    "checksum_path",
-    "read_timeseries",
-    "example_scenario",
-    "simulate_example",
-    "write_example",
-    "DEFAULT_EXPERIMENTS",
-    "EXPERIMENT_COLUMNS",
-    "EXPERIMENT_METRICS",
-    "ExperimentEntry",
-    "check_experiments",
-    "experiment_input_files",
-    "experiments_table",
-    "write_experiments",
-    "ENERGY_BALANCE_COLUMNS",
-    "energy_balance_comparison",
-    "write_energy_balance_comparison",
 ]
 
-log = logging.getLogger(__name__)
-
-#: Defaults of the ``study`` configuration section (the same as the workflow schema's).
-DEFAULT_STUDY: dict[str, Any] = {
-    "base_scenario": {},
-    "striking_speed_kmh": {"min": 30.0, "max": 60.0, "step": 5.0},
-    "striking_mass_kg": {"min": 1000.0, "max": 3500.0, "step": 250.0},
-    "struck_mass_kg": [None],
-    "impact_energy_kJ": {"min": 30.0, "max": 350.0},
-    "offset_m": [DEFAULT_SCENARIO["impact"]["offset_m"]],
-    "angle_deg": [DEFAULT_SCENARIO["impact"]["angle_deg"]],
-    "road_friction": [DEFAULT_SCENARIO["road"]["friction"]],
-    "chunk_size": 8,
-    "timeseries": False,
-}
+#: Defaults of the ``study`` configuration section (the workflow schema's).
+DEFAULT_STUDY: dict[str, Any] = section_defaults("study")
 
 #: Grid axes: result column -> (config key, scenario section, scenario key).
 AXES: dict[str, tuple[str, str, str]] = {
@@ -172,57 +110,15 @@ GRID_FILE_VERSION = 1
 #: a step typed in the wrong unit (each point is a simulation of about a second).
 MAX_GRID_POINTS = 100_000
 
-_RANGE_KEYS = ("min", "max", "step")
-_BOUND_KEYS = ("min", "max")
-
-
-@dataclass
-class ChunkResult:
-    """Result of :func:`run_chunk`.
-
-    Attributes
-    ----------
-    summary : pandas.DataFrame
-        One row per scenario of the chunk: :data:`INPUT_COLUMNS`, ``status``, ``error``,
-        ``scenario_json`` and the summary of :func:`sidecrash.simulate` (NaN where failed).
-    timeseries : pandas.DataFrame or None
-        The time histories of the successful scenarios, stacked, with a leading
-        ``scenario_id`` column (None unless requested).
-    """
-
-    summary: pd.DataFrame
-    timeseries: pd.DataFrame | None
-
-
-class NoCollision(RuntimeError):
-    """A scenario whose cars never touched (recorded as a failed scenario with this reason)."""
-
 
 # --------------------------------------------------------------------------------------------
-# Configuration
+# Configuration: the schema checks each key; here only what it cannot (across keys, sizes)
 # --------------------------------------------------------------------------------------------
 
 
-def _finite(name: str, value: Any) -> float:
-    return finite_number(name, value)
-
-
-def _positive(name: str, value: Any) -> float:
-    return finite_number(name, value, positive=True)
-
-
-def _mapping(name: str, value: Any, keys: Sequence[str]) -> Mapping[str, Any]:
-    if not isinstance(value, Mapping) or set(value) != set(keys):
-        raise InputError(name, value, "a mapping with exactly the keys: " + ", ".join(keys))
-    return value
-
-
-def _range(name: str, value: Any) -> list[float]:
+def _range(name: str, spec: Mapping[str, float]) -> list[float]:
     """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
-    spec = _mapping(name, value, _RANGE_KEYS)
-    lo = _positive(f"{name}.min", spec["min"])
-    hi = _positive(f"{name}.max", spec["max"])
-    step = _positive(f"{name}.step", spec["step"])
+    lo, hi, step = float(spec["min"]), float(spec["max"]), float(spec["step"])
     if hi < lo:
         raise InputError(f"{name}.max", spec["max"], f"a number >= {name}.min = {lo:g}")
     count = int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
@@ -232,22 +128,8 @@ def _range(name: str, value: Any) -> list[float]:
     return [round(lo + i * step, GRID_DECIMALS) for i in range(count)]
 
 
-def _value_list(name: str, value: Any, allow_null: bool = False) -> list[Any]:
-    if not isinstance(value, (list, tuple)) or len(value) == 0:
-        raise InputError(name, value, "a non-empty list of numbers" + (" or nulls" if allow_null else ""))
-    out = []
-    for k, item in enumerate(value):
-        if item is None and allow_null:
-            out.append(None)
-        else:
-            out.append(_finite(f"{name}[{k}]", item))
-    return out
-
-
-def _base_scenario(value: Any) -> dict[str, Any]:
+def _base_scenario(value: Mapping[str, Any]) -> dict[str, Any]:
     name = "study.base_scenario"
-    if not isinstance(value, Mapping):
-        raise InputError(name, value, "a mapping of scenario overrides")
     for column, (config_key, section, key) in AXES.items():
         if isinstance(value.get(section), Mapping) and key in value[section]:
             raise InputError(f"{name}.{section}.{key}", value[section][key],
@@ -292,11 +174,6 @@ def _hash(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:ID_HEX_DIGITS]
 
 
-def impact_energy_kJ(mass_kg: float, speed_kmh: float) -> float:
-    """Kinetic energy ``0.5 m v^2`` of the striking car [kJ] from its mass [kg] and speed [km/h]."""
-    return translational_energy_kJ(mass_kg, speed_kmh)
-
-
 def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
     """Build the study grid: every kept point as a scenario with a stable id and a chunk.
 
@@ -315,39 +192,29 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
     Raises
     ------
     InputError
-        A missing, unknown or bad key (named in the message), or bounds that keep no point.
+        A missing, unknown or bad key (named in the message, as the workflow schema says),
+        a range whose max is below its min, too many grid points, or bounds that keep no point.
     """
-    cfg = require_keys("study", config, DEFAULT_STUDY)
-    base = _base_scenario(cfg["base_scenario"])
-    speeds = _range("study.striking_speed_kmh", cfg["striking_speed_kmh"])
-    masses = _range("study.striking_mass_kg", cfg["striking_mass_kg"])
-    struck_listed = _value_list("study.struck_mass_kg", cfg["struck_mass_kg"], allow_null=True)
-    for k, mass in enumerate(struck_listed):
-        if mass is not None and not mass > 0:
-            raise InputError(f"study.struck_mass_kg[{k}]", mass, "a number > 0 or null")
+    check_section(config, "study")
+    base = _base_scenario(config["base_scenario"])
+    speeds = _range("study.striking_speed_kmh", config["striking_speed_kmh"])
+    masses = _range("study.striking_mass_kg", config["striking_mass_kg"])
     try:
         params = load_parameter_set(base["params"])
     except InputError as exc:
         raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
     default_struck = float(params["vehicles"]["struck"]["mass_kg"])
-    struck = [default_struck if m is None else m for m in struck_listed]
-    offsets = _value_list("study.offset_m", cfg["offset_m"])
-    angles = _value_list("study.angle_deg", cfg["angle_deg"])
-    frictions = _value_list("study.road_friction", cfg["road_friction"])
+    struck = [default_struck if m is None else float(m) for m in config["struck_mass_kg"]]
+    offsets, angles, frictions = ([float(v) for v in config[key]] for key in ("offset_m", "angle_deg", "road_friction"))
     total = len(speeds) * len(masses) * len(struck) * len(offsets) * len(angles) * len(frictions)
     if total > MAX_GRID_POINTS:
         raise InputError("study", f"{total} grid points before the energy filter",
                          f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)")
-    bounds = _mapping("study.impact_energy_kJ", cfg["impact_energy_kJ"], _BOUND_KEYS)
-    e_min = _finite("study.impact_energy_kJ.min", bounds["min"])
-    e_max = _finite("study.impact_energy_kJ.max", bounds["max"])
+    bounds = config["impact_energy_kJ"]
+    e_min, e_max = float(bounds["min"]), float(bounds["max"])
     if e_max < e_min:
         raise InputError("study.impact_energy_kJ.max", bounds["max"], f"a number >= study.impact_energy_kJ.min = {e_min:g}")
-    chunk_size = cfg["chunk_size"]
-    if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
-        raise InputError("study.chunk_size", chunk_size, "an integer >= 1")
-    if not isinstance(cfg["timeseries"], bool):
-        raise InputError("study.timeseries", cfg["timeseries"], "true or false")
+    chunk_size = config["chunk_size"]
 
     axis_values = {
         "striking_speed_kmh": speeds, "striking_mass_kg": masses, "struck_mass_kg": struck,
@@ -355,7 +222,7 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
     }
     axis_values = {column: sorted(set(values)) for column, values in axis_values.items()}
     grid = pd.MultiIndex.from_product([axis_values[c] for c in AXIS_COLUMNS], names=list(AXIS_COLUMNS)).to_frame(index=False)
-    energy = impact_energy_kJ(grid["striking_mass_kg"].to_numpy(), grid["striking_speed_kmh"].to_numpy())
+    energy = translational_energy_kJ(grid["striking_mass_kg"].to_numpy(), grid["striking_speed_kmh"].to_numpy())
     keep = (energy >= e_min) & (energy <= e_max)
     if not keep.any():
         raise InputError("study.impact_energy_kJ", dict(bounds),
@@ -414,978 +281,8 @@ def read_grid(path: str | Path) -> pd.DataFrame:
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, json.JSONDecodeError) as exc:
-        raise InputError(str(path), None, f"a readable grid file written by sidecrash.study.write_grid ({exc})") from None
+        raise InputError(str(path), None, f"a readable grid file written by sidecrash.study.grid.write_grid ({exc})") from None
     if not isinstance(data, Mapping) or data.get("version") != GRID_FILE_VERSION or not {"scenarios", "columns"} <= set(data):
         raise InputError(str(path), None, f"a grid file of version {GRID_FILE_VERSION}")
     return pd.DataFrame.from_records(data["scenarios"], columns=data["columns"])
 
-
-# --------------------------------------------------------------------------------------------
-# Chunks
-# --------------------------------------------------------------------------------------------
-
-
-def _inputs(row: Mapping[str, Any]) -> dict[str, Any]:
-    out = {column: row[column] for column in INPUT_COLUMNS}
-    out[ID_COLUMN] = str(out[ID_COLUMN])
-    out[CHUNK_COLUMN] = int(out[CHUNK_COLUMN])
-    for column in (*AXIS_COLUMNS, ENERGY_COLUMN):
-        out[column] = float(out[column])
-    return out
-
-
-def _scenario_of(row: Mapping[str, Any]) -> Any:
-    """The scenario mapping of a grid row (its JSON text as it is when that does not parse, so
-    that the row is recorded as failed)."""
-    try:
-        return json.loads(row[SCENARIO_COLUMN])
-    except (TypeError, ValueError):
-        return row[SCENARIO_COLUMN]
-
-
-def run_chunk(grid: pd.DataFrame, chunk: int, keep_timeseries: bool = False) -> ChunkResult:
-    """Simulate the scenarios of one chunk; a scenario that raises is recorded, not fatal.
-
-    Parameters
-    ----------
-    grid : pandas.DataFrame
-        From :func:`build_grid` or :func:`read_grid`.
-    chunk : int
-        Chunk index (0-based).
-    keep_timeseries : bool
-        Also return the stacked time histories of the successful scenarios.
-
-    Returns
-    -------
-    ChunkResult
-
-    Raises
-    ------
-    InputError
-        A chunk index that the grid does not have.
-    """
-    rows = grid.loc[grid[CHUNK_COLUMN] == int(chunk)]
-    if rows.empty:
-        raise InputError("chunk", chunk, f"a chunk index 0..{n_chunks(grid) - 1}")
-    from .batch import simulate_many
-
-    rows = rows.to_dict(orient="records")
-    started = time.perf_counter()
-    result = simulate_many([_scenario_of(row) for row in rows], processes=1, keep_timeseries=keep_timeseries)
-    table, frames = result if keep_timeseries else (result, [None] * len(rows))
-    log.info("%d scenarios in %.2f s", len(rows), time.perf_counter() - started)
-    summary_columns = [c for c in table.columns if c not in (ID_COLUMN, STATUS_COLUMN, ERROR_COLUMN, SCENARIO_COLUMN)]
-    records, histories = [], []
-    for done, (row, result, frame) in enumerate(zip(rows, table.to_dict(orient="records"), frames), start=1):
-        record = _inputs(row)
-        record[STATUS_COLUMN] = result[STATUS_COLUMN]
-        record[ERROR_COLUMN] = result[ERROR_COLUMN]
-        if result[STATUS_COLUMN] == STATUS_OK and not collision_happened(result):
-            record[STATUS_COLUMN] = STATUS_FAILED
-            record[ERROR_COLUMN] = f"{NoCollision.__name__}: {NO_COLLISION}"
-        if record[STATUS_COLUMN] == STATUS_OK:
-            record.update({key: result[key] for key in summary_columns})
-            if keep_timeseries:
-                frame = frame.copy()
-                frame.insert(0, ID_COLUMN, record[ID_COLUMN])
-                histories.append(frame)
-            log.info("scenario %s ok (%d/%d of chunk %d)", record[ID_COLUMN], done, len(rows), int(chunk))
-        else:
-            log.warning("scenario %s failed: %s", record[ID_COLUMN], record[ERROR_COLUMN])
-        record[SCENARIO_COLUMN] = row[SCENARIO_COLUMN]
-        records.append(record)
-    summary = _order_columns(pd.DataFrame.from_records(records))
-    timeseries = None
-    if keep_timeseries:
-        timeseries = pd.concat(histories, ignore_index=True) if histories else pd.DataFrame({ID_COLUMN: pd.Series([], dtype=object)})
-    return ChunkResult(summary, timeseries)
-
-
-def _order_columns(frame: pd.DataFrame) -> pd.DataFrame:
-    """Inputs, status, error, scenario JSON, then the summary columns sorted by name."""
-    leading = [*INPUT_COLUMNS, STATUS_COLUMN, ERROR_COLUMN, SCENARIO_COLUMN]
-    rest = sorted(c for c in frame.columns if c not in leading)
-    frame = frame[[*leading, *rest]].copy()
-    frame[rest] = frame[rest].astype("float64")
-    frame[ERROR_COLUMN] = frame[ERROR_COLUMN].astype(object).where(frame[STATUS_COLUMN] == STATUS_FAILED, None)
-    return frame
-
-
-def write_chunk(grid_path: str | Path, chunk: int | str, summary_path: str | Path,
-                timeseries_path: str | Path | None = None, metadata: Mapping[str, str] | None = None) -> ChunkResult:
-    """Run one chunk of a grid file and write its summary (and time histories) atomically.
-
-    Parameters
-    ----------
-    grid_path : str or Path
-        Grid file from :func:`write_grid`.
-    chunk : int or str
-        Chunk index (``"0003"`` is accepted).
-    summary_path : str or Path
-        Parquet file of the chunk's rows.
-    timeseries_path : str or Path, optional
-        Parquet file of the chunk's time histories (None: not kept).
-    metadata : Mapping, optional
-        Parquet key-value metadata of both files (:func:`sidecrash.provenance.parquet_metadata`).
-    """
-    grid = read_grid(grid_path)
-    result = run_chunk(grid, int(chunk), keep_timeseries=timeseries_path is not None)
-    checksum_path(summary_path).unlink(missing_ok=True)  # never an old checksum beside new files
-    if timeseries_path is not None:
-        atomic_write_parquet(timeseries_path, result.timeseries, metadata)
-    atomic_write_parquet(summary_path, result.summary, metadata)
-    files = [Path(summary_path)] + ([Path(timeseries_path)] if timeseries_path is not None else [])
-    atomic_write_text(checksum_path(summary_path), "".join(f"{_sha256(f)}  {f.name}\n" for f in files))
-    return result
-
-
-# --------------------------------------------------------------------------------------------
-# Damaged chunks: checksums, validation on gather, quarantine
-# --------------------------------------------------------------------------------------------
-
-#: Suffix of a chunk's checksum file (``chunk_0003.parquet.sha256``, sha256sum format: one
-#: ``<hex digest>  <file name>`` line for the summary table and one for its time histories).
-CHECKSUM_SUFFIX = ".sha256"
-
-#: Folder (beside ``results/chunks``) that damaged chunk files are moved to, so that the next
-#: run rebuilds them; nothing there is read again.
-DAMAGED_FOLDER = "damaged"
-
-#: Columns every chunk table has, whatever its scenarios gave.
-CHUNK_COLUMNS = (*INPUT_COLUMNS, STATUS_COLUMN, ERROR_COLUMN, SCENARIO_COLUMN)
-
-#: Bytes read at a time when hashing a file.
-_HASH_BLOCK_BYTES = 1 << 20
-
-
-def checksum_path(summary_path: str | Path) -> Path:
-    """The checksum file of a chunk's summary table (written by :func:`write_chunk`)."""
-    return Path(str(summary_path) + CHECKSUM_SUFFIX)
-
-
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as handle:
-        for block in iter(lambda: handle.read(_HASH_BLOCK_BYTES), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
-def _checksum_problem(summary_path: Path, siblings: Sequence[Path] = ()) -> str | None:
-    """Why the chunk's files do not match its checksum file (None: they match, or there is no
-    checksum file to compare with)."""
-    sums = checksum_path(summary_path)
-    if not sums.exists():
-        return None
-    try:
-        lines = sums.read_text(encoding="utf-8").splitlines()
-        expected = dict(reversed(line.split("  ", 1)) for line in lines if "  " in line)
-    except (OSError, UnicodeDecodeError, ValueError):
-        return f"its checksum file {sums} is unreadable"
-    for path in (summary_path, *siblings):
-        name = path.name
-        if name not in expected:
-            continue
-        if not path.exists():
-            return f"{path} is missing"
-        if _sha256(path) != expected[name]:
-            return f"{path} does not match its checksum in {sums}"
-    return None
-
-
-def read_chunk(grid: pd.DataFrame, path: str | Path, chunk: int | None = None) -> pd.DataFrame:
-    """Read one chunk table and check it against the grid.
-
-    Checks the checksum file (if present), that the file is readable Parquet with the columns
-    :data:`CHUNK_COLUMNS`, and that its rows are exactly the grid scenarios of its chunk (of
-    ``chunk``, when given: a chunk file holding another chunk's rows is refused too).
-
-    Raises
-    ------
-    InputError
-        Naming the chunk file and what is wrong with it.
-    """
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    path = Path(path)
-    allowed = "a chunk table written by simulate_chunk (delete it, or rerun: damaged chunks are rebuilt)"
-    problem = _checksum_problem(path)
-    if problem is not None:
-        raise InputError(str(path), problem, allowed)
-    try:
-        frame = pq.read_table(path).to_pandas()
-    except (OSError, pa.ArrowException, ValueError) as exc:
-        raise InputError(str(path), f"unreadable Parquet ({type(exc).__name__}: {str(exc)[:120]})", allowed) from None
-    missing = [c for c in CHUNK_COLUMNS if c not in frame.columns]
-    if missing:
-        raise InputError(str(path), f"no column {missing[0]}", allowed)
-    chunks = sorted(set(frame[CHUNK_COLUMN].tolist()))
-    if len(chunks) != 1 or (chunk is not None and chunks != [int(chunk)]):
-        raise InputError(str(path), f"rows of chunks {chunks[:5]}",
-                         "the rows of one chunk" + ("" if chunk is None else f", chunk {int(chunk)}"))
-    expected = grid.loc[grid[CHUNK_COLUMN] == chunks[0], ID_COLUMN].tolist()
-    if sorted(frame[ID_COLUMN].tolist()) != sorted(expected):
-        raise InputError(str(path), f"{len(frame)} rows", f"the {len(expected)} scenarios of chunk {chunks[0]} "
-                         "in grid.json, once each (a chunk of an older grid: rerun to rebuild it)")
-    return frame
-
-
-def quarantine(paths: Sequence[str | Path], folder: str | Path | None = None) -> list[Path]:
-    """Move damaged files (and a chunk's checksum file) into ``folder`` (default:
-    :data:`DAMAGED_FOLDER` beside their own folder, ``results/damaged`` for the chunks),
-    replacing older copies there; returns the new paths."""
-    moved = []
-    for path in map(Path, paths):
-        for item in (path, checksum_path(path)):
-            if item.exists():
-                target = (Path(folder) if folder is not None else item.parent.parent / DAMAGED_FOLDER) / item.name
-                target.parent.mkdir(parents=True, exist_ok=True)
-                os.replace(item, target)
-                moved.append(target)
-    return moved
-
-
-def damaged_chunks(grid: pd.DataFrame, summary_paths: Sequence[str | Path],
-                   timeseries_paths: Sequence[str | Path] = ()) -> dict[Path, str]:
-    """The existing chunk files that are damaged, with the reason (missing files are not
-    damaged: the workflow simply builds them). ``summary_paths[k]`` is the table of chunk k.
-
-    ``timeseries_paths`` are the time-history parts in the same order as ``summary_paths``
-    (or empty): a part that does not match the chunk's checksum file, or is no readable
-    Parquet, marks its chunk as damaged too.
-    """
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    out: dict[Path, str] = {}
-    parts = list(map(Path, timeseries_paths)) or [None] * len(summary_paths)
-    for chunk, (summary, part) in enumerate(zip(map(Path, summary_paths), parts)):
-        if not summary.exists():
-            continue
-        try:
-            problem = _checksum_problem(summary, [part] if part is not None else [])
-            if problem is None:
-                read_chunk(grid, summary, chunk)
-                if part is not None and part.exists():
-                    pq.read_metadata(part)
-        except InputError as exc:
-            problem = str(exc.value)
-        except (OSError, pa.ArrowException, ValueError) as exc:
-            problem = f"{part}: unreadable Parquet ({type(exc).__name__})"
-        if problem is not None:
-            out[summary] = problem
-    return out
-
-
-def gather(grid: pd.DataFrame, chunks: Sequence[pd.DataFrame]) -> pd.DataFrame:
-    """Join chunk tables into one table, one row per grid scenario, in grid order.
-
-    Parameters
-    ----------
-    grid : pandas.DataFrame
-        The grid the chunks were run from.
-    chunks : sequence of pandas.DataFrame
-        The ``summary`` tables of :func:`run_chunk`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Sorted by :data:`AXIS_COLUMNS` (the grid order); columns as in :class:`ChunkResult`.
-
-    Raises
-    ------
-    InputError
-        Scenarios missing, repeated or not in the grid.
-    """
-    frame = pd.concat(list(chunks), ignore_index=True)
-    expected = set(grid[ID_COLUMN])
-    found = frame[ID_COLUMN].tolist()
-    if len(found) != len(set(found)) or set(found) != expected:
-        missing = sorted(expected - set(found))
-        extra = sorted(set(found) - expected)
-        raise InputError("chunks", {"missing": missing[:5], "not_in_grid": extra[:5], "rows": len(found)},
-                         f"exactly the {len(expected)} scenarios of the grid, once each")
-    order = {sid: k for k, sid in enumerate(grid[ID_COLUMN])}
-    frame = frame.iloc[np.argsort(frame[ID_COLUMN].map(order).to_numpy(), kind="stable")].reset_index(drop=True)
-    return _order_columns(frame)
-
-
-def write_simulations(grid_path: str | Path, chunk_paths: Sequence[str | Path], output: str | Path,
-                      metadata: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """Gather chunk Parquet files into ``simulations.parquet`` (atomic, byte-stable; ``metadata``:
-    its Parquet key-value metadata, :func:`sidecrash.provenance.parquet_metadata`).
-
-    Every chunk is checked first (:func:`read_chunk`); a damaged one is moved aside
-    (:func:`quarantine`) so that the next run rebuilds it, and named in the error. Nothing is
-    written then, and the previous output is not touched.
-    """
-    grid = read_grid(grid_path)
-    tables = []
-    for path in chunk_paths:
-        try:
-            tables.append(read_chunk(grid, path))
-        except InputError as exc:
-            moved = quarantine([path])
-            where = f" (moved to {moved[0].parent}; the next run rebuilds it)" if moved else ""
-            raise InputError(exc.field, exc.value, exc.allowed + where) from None
-    frame = gather(grid, tables)
-    n_failed = int((frame[STATUS_COLUMN] == STATUS_FAILED).sum())
-    log.info("%d scenarios, %d failed", len(frame), n_failed)
-    atomic_write_parquet(output, frame, metadata)
-    return frame
-
-
-def read_timeseries(root: str | Path, scenario: str | None = None) -> pd.DataFrame:
-    """Read the time-history dataset (``results/timeseries/chunk=NNNN/part-0.parquet``).
-
-    Parameters
-    ----------
-    root : str or Path
-        The dataset folder.
-    scenario : str, optional
-        Keep only this scenario id.
-
-    Returns
-    -------
-    pandas.DataFrame
-        ``scenario_id``, the time-history columns (see :func:`sidecrash.simulate`) and ``chunk``.
-    """
-    import pyarrow as pa
-    import pyarrow.dataset as ds
-
-    base = ds.dataset(str(root), format="parquet", partitioning="hive")
-    # A chunk whose scenarios all failed has no time-history columns: unify the parts' schemas.
-    schemas = [fragment.physical_schema for fragment in base.get_fragments()]
-    schema = pa.unify_schemas([*schemas, pa.schema([base.schema.field(CHUNK_COLUMN)])], promote_options="permissive")
-    dataset = ds.dataset(str(root), format="parquet", partitioning="hive", schema=schema)
-    filt = None if scenario is None else ds.field(ID_COLUMN) == scenario
-    return dataset.to_table(filter=filt).to_pandas()
-
-
-# --------------------------------------------------------------------------------------------
-# The example collision
-# --------------------------------------------------------------------------------------------
-
-
-def example_scenario(overrides: Mapping[str, Any] | None = None) -> Scenario:
-    """The example collision: the default scenario with nested ``overrides``.
-
-    The default scenario is the paper's example: the striking car of 1532 kg at 48 km/h into
-    the middle of the standing struck car's left side.
-
-    Raises
-    ------
-    InputError
-        A bad override, named ``example.scenario.<section>.<key>``.
-    """
-    if not isinstance(overrides, (Mapping, type(None))):
-        raise InputError("example.scenario", overrides, "a mapping of scenario overrides")
-    try:
-        return Scenario.from_dict(dict(overrides or {}))
-    except InputError as exc:
-        raise InputError(f"example.scenario.{exc.field}", exc.value, exc.allowed) from None
-
-
-def simulate_example(overrides: Mapping[str, Any] | None = None) -> sidecrash.SimulationResult:
-    """Simulate the example collision (:func:`example_scenario`)."""
-    return sidecrash.simulate(example_scenario(overrides))
-
-
-def write_example(overrides: Mapping[str, Any] | None, timeseries_path: str | Path, summary_path: str | Path,
-                  metadata: Mapping[str, str] | None = None) -> None:
-    """Simulate the example collision and write its time histories (Parquet) and summary (JSON).
-
-    The JSON holds ``scenario`` (the full scenario data), ``scenario_id`` and ``summary``;
-    ``metadata`` is the Parquet file's key-value metadata.
-    """
-    result = simulate_example(overrides)
-    data = result.scenario.to_dict()
-    atomic_write_parquet(timeseries_path, result.timeseries, metadata)
-    atomic_write_json(summary_path, {"scenario": data, ID_COLUMN: scenario_id(data),
-                                     "zone_names": list(result.zone_names), "summary": result.summary})
-
-
-# --------------------------------------------------------------------------------------------
-# Experiments: crash tests beside the model (Figs. 18-19, Table 5)
-# --------------------------------------------------------------------------------------------
-
-#: Defaults of the ``experiments`` configuration section (the same as the workflow schema's).
-DEFAULT_EXPERIMENTS: dict[str, Any] = {
-    "tests": [],
-    "allow_failed_tests": False,
-    "min_tests_fit": 5,
-    "mass_class_tolerance_kg": 250.0,
-    "fetch": False,
-}
-
-#: Keys of a test entry naming its input: an NHTSA download, an NHTSA test by number (in the
-#: cache of :mod:`sidecrash.fetch`) or a table of derived metrics.
-EXPERIMENT_INPUTS = ("nhtsa", "nhtsa_test", "table")
-
-#: Entry kinds read by :func:`sidecrash.experiment.metrics_from_test`.
-NHTSA_KINDS = ("nhtsa", "nhtsa_test")
-
-#: Bundle format of an ``nhtsa_test`` entry without ``format``.
-DEFAULT_TEST_FORMAT = "ev5"
-
-#: Options of an ``nhtsa`` entry: keyword arguments of
-#: :func:`sidecrash.experiment.metrics_from_test`.
-EXPERIMENT_OPTIONS = ("params", "seat", "side", "crush", "crash3", "elastic_fraction", "crush_centre_u_m",
-                      "t_end_s", "kinematics_channels", "assume_es2re")
-
-#: Keys of an ``options.crush`` profile mapping (depths in mm or m, one of the two).
-CRUSH_PROFILE_KEYS = ("crush_mm", "crush_m", "width_m", "centre_u_m", "source")
-
-#: Leading columns of the experiments table: the row number, the config entry and the row
-#: within it, the input kind and path (as configured), status, error and provenance.
-EXPERIMENT_COLUMNS = ("experiment", "entry", "row", "input_kind", "input_path", STATUS_COLUMN, ERROR_COLUMN, "source")
-
-#: Metric columns every experiments table has (NaN where a test does not give them); the names
-#: of the simulation summary.
-EXPERIMENT_METRICS = (
-    "struck_mass_kg", "E_SI_kJ", "E_KB0_kJ", "E_KB_END_kJ", "W_DB_kJ", "delta_v_B_kmh", "t_END_s", "HIC36",
-    "rib_deflection_mm", "P_head_AIS2", "P_head_AIS3", "P_head_AIS4", "P_torso_AIS3", "P_torso_AIS4",
-    "P_joint_AIS3", "P_joint_AIS4",
-)
-
-#: Text column of the caveats of a row.
-
-
-@dataclass(frozen=True)
-class ExperimentEntry:
-    """A checked entry of ``experiments.tests``.
-
-    Attributes
-    ----------
-    index : int
-        Position in the list.
-    kind : str
-        ``nhtsa``, ``nhtsa_test`` or ``table``.
-    path : str
-        The path as configured (``nhtsa_test``: the test number and format, ``5146 (ev5)``;
-        its cache folder is ``resolved``).
-    resolved : Path
-        The path resolved against the working directory.
-    options : dict
-        Keyword arguments for :func:`sidecrash.experiment.metrics_from_test` (``nhtsa`` and
-        ``nhtsa_test``).
-    test_no : int or None
-        NHTSA test number (``nhtsa_test`` only).
-    fmt : str or None
-        Bundle format ``ev5``, ``uds`` or ``iso`` (``nhtsa_test`` only).
-    """
-
-    index: int
-    kind: str
-    path: str
-    resolved: Path
-    options: dict[str, Any]
-    test_no: int | None = None
-    fmt: str | None = None
-
-
-def _resolve_path(path: str, cwd: str | Path | None) -> Path:
-    p = Path(path).expanduser()
-    return p if p.is_absolute() else Path(cwd if cwd is not None else Path.cwd()) / p
-
-
-def _experiment_options(name: str, value: Any) -> dict[str, Any]:
-    """Check the options of an nhtsa entry and turn them into metrics_from_test arguments."""
-    from . import experiment
-
-    if value is None:
-        return {}
-    if not isinstance(value, Mapping):
-        raise InputError(name, value, "a mapping of options: " + ", ".join(EXPERIMENT_OPTIONS))
-    unknown = sorted(str(k) for k in set(value) - set(EXPERIMENT_OPTIONS))
-    if unknown:
-        raise InputError(f"{name}.{unknown[0]}", value[unknown[0]], "one of the options: " + ", ".join(EXPERIMENT_OPTIONS))
-    out: dict[str, Any] = {}
-    for key, item in value.items():
-        where = f"{name}.{key}"
-        if key == "params":
-            if not isinstance(item, str) or not item:
-                raise InputError(where, item, "a bundled parameter-set name or a YAML file")
-            try:
-                load_parameter_set(item)
-            except InputError as exc:
-                raise InputError(where, exc.value, exc.allowed) from None
-            out[key] = item
-        elif key == "seat":
-            if isinstance(item, bool) or not isinstance(item, (str, int)):
-                raise InputError(where, item, "a seat code such as '01' (driver)")
-            out[key] = item
-        elif key == "side":
-            if item not in (None, "left", "right"):
-                raise InputError(where, item, "left, right or null (from the test)")
-            out[key] = item
-        elif key == "crush":
-            out[key] = _crush_option(where, item)
-        elif key == "crash3":
-            if item is None:
-                out[key] = None
-                continue
-            if not isinstance(item, Mapping):
-                raise InputError(where, item, "a mapping with A_N_per_m, B_N_per_m2 and optionally G_N, source")
-            try:
-                out[key] = experiment._crash3_from(dict(item))
-            except InputError as exc:
-                field = exc.field.split(".", 1)[1] if exc.field.startswith("crash3.") else ""
-                raise InputError(f"{where}.{field}" if field else where, exc.value, exc.allowed) from None
-        elif key == "elastic_fraction":
-            if item is None:
-                out[key] = None
-                continue
-            number = _finite(where, item)
-            if not 0.0 <= number < 1.0:
-                raise InputError(where, item, "a number 0 <= e < 1, or null for the parameter set's")
-            out[key] = number
-        elif key == "t_end_s":
-            out[key] = None if item is None else _positive(where, item)
-        elif key == "crush_centre_u_m":
-            out[key] = _finite(where, item)
-        elif key == "kinematics_channels":
-            if item is not None and (not isinstance(item, (list, tuple)) or not item
-                                     or any(isinstance(c, bool) or not isinstance(c, int) or c < 1 for c in item)):
-                raise InputError(where, item, "a non-empty list of curve numbers (integers >= 1), or null")
-            out[key] = None if item is None else [int(c) for c in item]
-        else:  # assume_es2re
-            if not isinstance(item, bool):
-                raise InputError(where, item, "true or false")
-            out[key] = item
-    return out
-
-
-def _crush_option(where: str, item: Any) -> Any:
-    from . import experiment
-
-    if item is None or item == "test":
-        return item
-    if not isinstance(item, Mapping):
-        raise InputError(where, item, "null, 'test' (the test's DPD1..DPD6 over LENCNT) or a profile mapping "
-                                      "{crush_mm | crush_m, width_m, centre_u_m, source}")
-    unknown = sorted(str(k) for k in set(item) - set(CRUSH_PROFILE_KEYS))
-    if unknown:
-        raise InputError(f"{where}.{unknown[0]}", item[unknown[0]], "one of the keys: " + ", ".join(CRUSH_PROFILE_KEYS))
-    depths = [k for k in ("crush_mm", "crush_m") if k in item]
-    if len(depths) != 1 or "width_m" not in item:
-        raise InputError(where, dict(item), "exactly one of crush_mm [mm] or crush_m [m] (C1 foremost), and width_m [m]")
-    values = item[depths[0]]
-    if not isinstance(values, (list, tuple)):
-        raise InputError(f"{where}.{depths[0]}", values, "a list of crush depths")
-    centre = item.get("centre_u_m", 0.0)
-    source = str(item.get("source", "experiments config"))
-    try:
-        if depths[0] == "crush_mm":
-            return experiment.CrushProfile.from_mm(values, item["width_m"], centre, source)
-        return experiment.CrushProfile(tuple(values), item["width_m"], centre, source)
-    except InputError as exc:
-        raise InputError(f"{where}.{exc.field}", exc.value, exc.allowed) from None
-
-
-def check_experiments(config: Mapping[str, Any], cwd: str | Path | None = None,
-                      read_tables: bool = True) -> list[ExperimentEntry]:
-    """Check the ``experiments`` section and return its test entries.
-
-    Parameters
-    ----------
-    config : Mapping
-        The ``experiments`` section, every key of :data:`DEFAULT_EXPERIMENTS`: ``tests`` (a
-        list of entries ``{nhtsa: path, options: {...}}``, ``{nhtsa_test: N, format: ev5,
-        options: {...}}`` or ``{table: path}``), ``min_tests_fit`` (integer >=
-        :data:`sidecrash.riskfit.MIN_FIT_POINTS`), ``mass_class_tolerance_kg`` [kg] (> 0) and
-        ``fetch`` (true: an ``nhtsa_test`` missing from the cache is fetched when the table is
-        derived; false: it must be in the cache).
-    cwd : str or Path, optional
-        Folder that relative paths are resolved against (default: the working directory).
-    read_tables : bool
-        Also read every metrics table (:func:`sidecrash.experiment.metrics_table`), so that a bad
-        table stops the run before any job starts. NHTSA downloads are only checked to exist.
-
-    Returns
-    -------
-    list of ExperimentEntry
-
-    Raises
-    ------
-    InputError
-        Named ``experiments.<key>`` or ``experiments.tests[k].<key>``: an unknown or missing
-        key, an entry with not exactly one of ``nhtsa``, ``nhtsa_test`` and ``table``, a path that
-        does not exist, a bad test number or format, a test missing from the cache without
-        ``fetch``, options on a table entry, a bad option value, or a bad metrics table
-        (file:line: column).
-    """
-    from . import experiment, fetch, riskfit
-
-    config = require_keys("experiments", config, DEFAULT_EXPERIMENTS)
-    minimum = config["min_tests_fit"]
-    if isinstance(minimum, bool) or not isinstance(minimum, int) or minimum < riskfit.MIN_FIT_POINTS:
-        raise InputError("experiments.min_tests_fit", minimum, f"an integer >= {riskfit.MIN_FIT_POINTS} (two coefficients and one "
-                                                               "degree of freedom)")
-    _positive("experiments.mass_class_tolerance_kg", config["mass_class_tolerance_kg"])
-    if not isinstance(config["allow_failed_tests"], bool):
-        raise InputError("experiments.allow_failed_tests", config["allow_failed_tests"], "true or false")
-    if not isinstance(config["fetch"], bool):
-        raise InputError("experiments.fetch", config["fetch"], "true or false")
-    tests = config["tests"]
-    if not isinstance(tests, (list, tuple)):
-        raise InputError("experiments.tests", tests, "a list of test entries ({nhtsa: path} or {table: path}); [] for none")
-    entries = []
-    for k, item in enumerate(tests):
-        name = f"experiments.tests[{k}]"
-        if not isinstance(item, Mapping):
-            raise InputError(name, item, "a mapping {nhtsa: path, options: {...}} or {table: path}")
-        allowed = (*EXPERIMENT_INPUTS, "options", "format")
-        extra = sorted(str(key) for key in set(item) - set(allowed))
-        if extra:
-            raise InputError(f"{name}.{extra[0]}", item[extra[0]], "one of the keys: " + ", ".join(allowed))
-        kinds = [key for key in EXPERIMENT_INPUTS if key in item]
-        if len(kinds) != 1:
-            raise InputError(name, dict(item), "exactly one of nhtsa (an NHTSA download: folder, .EV5, UDS or ISO-MME "
-                                               "file), nhtsa_test (an NHTSA test number, read from the cache) or "
-                                               "table (a CSV/YAML table of derived metrics with a source column)")
-        kind = kinds[0]
-        if "format" in item and kind != "nhtsa_test":
-            raise InputError(f"{name}.format", item["format"], "only with nhtsa_test (a path's format follows from "
-                                                               "its files)")
-        if kind == "nhtsa_test":
-            number = fetch.parse_test_number(item[kind], f"{name}.nhtsa_test")
-            fmt = fetch.check_format(item.get("format", DEFAULT_TEST_FORMAT), f"{name}.format")
-            folder = fetch.test_folder(number, fmt)
-            if not folder.is_dir() and not config["fetch"]:
-                raise InputError(f"{name}.nhtsa_test", item[kind],
-                                 f"a test in the cache ({folder} does not exist): fetch it with `sidecrash fetch nhtsa "
-                                 f"{number} --format {fmt}`, or set experiments.fetch: true")
-            options = _experiment_options(f"{name}.options", item.get("options"))
-            entries.append(ExperimentEntry(k, kind, f"{number} ({fmt})", folder, options, number, fmt))
-            continue
-        path = item[kind]
-        if not isinstance(path, str) or not path.strip():
-            raise InputError(f"{name}.{kind}", path, "a path (relative paths: to the working directory)")
-        resolved = _resolve_path(path, cwd)
-        if kind == "nhtsa":
-            if not resolved.exists():
-                raise InputError(f"{name}.nhtsa", path, f"an existing NHTSA download (folder, .EV5 or UDS file); "
-                                                        f"{resolved} does not exist")
-            options = _experiment_options(f"{name}.options", item.get("options"))
-        else:
-            if item.get("options"):
-                raise InputError(f"{name}.options", item["options"], "no options for a table entry (the metrics are "
-                                                                     "already derived)")
-            if not resolved.is_file():
-                raise InputError(f"{name}.table", path, f"an existing metrics table (.csv, .yaml, .yml); {resolved} "
-                                                        "is not a file")
-            if resolved.suffix.lower() not in experiment.TABLE_SUFFIXES:
-                raise InputError(f"{name}.table", path, "a file ending in " + ", ".join(experiment.TABLE_SUFFIXES))
-            if read_tables:
-                try:
-                    experiment.metrics_table(resolved)
-                except InputError as exc:
-                    raise InputError(f"{name}.table: {exc.field}", exc.value, exc.allowed) from None
-            options = {}
-        entries.append(ExperimentEntry(k, kind, path, resolved, options))
-    return entries
-
-
-def experiment_input_files(config: Mapping[str, Any], cwd: str | Path | None = None) -> list[str]:
-    """Files and folders the experiments table is derived from (inputs of the workflow rule).
-
-    The configured paths (as given, so that Snakemake resolves relative ones against its working
-    directory like the library does) and parameter-set files named in options.
-    """
-    entries = check_experiments(config, cwd, read_tables=False)
-    files = []
-    for entry in entries:
-        if entry.kind == "nhtsa_test":
-            if entry.resolved.is_dir():  # one still to be fetched is not an input yet
-                files.append(str(entry.resolved))
-        else:
-            files.append(str(entry.resolved) if entry.path.startswith("~") else entry.path)
-        params = entry.options.get("params")
-        if isinstance(params, str) and Path(params).suffix in {".yaml", ".yml"}:
-            files.append(params)
-    return list(dict.fromkeys(files))
-
-
-def _experiment_record(entry: ExperimentEntry, row: int, metrics: Mapping[str, Any] | None,
-                       error: str | None) -> dict[str, Any]:
-    record: dict[str, Any] = {"entry": entry.index, "row": row, "input_kind": entry.kind, "input_path": entry.path}
-    if metrics is not None:
-        record.update(metrics)
-    record[STATUS_COLUMN] = STATUS_OK if error is None else STATUS_FAILED
-    record[ERROR_COLUMN] = error
-    record.setdefault("source", f"{entry.kind} {entry.path}")
-    return record
-
-
-def _fill_energy(record: dict[str, Any]) -> None:
-    """E_SI = E_KB_END - E_KB0 + W_DB (eq. 2) where a table gives the parts but not E_SI."""
-    def finite(key):
-        value = record.get(key)
-        return isinstance(value, (int, float)) and math.isfinite(value)
-
-    if not finite("E_SI_kJ") and finite("E_KB_END_kJ") and finite("W_DB_kJ"):
-        e_kb0 = record["E_KB0_kJ"] if finite("E_KB0_kJ") else 0.0
-        record["E_SI_kJ"] = record["E_KB_END_kJ"] - e_kb0 + record["W_DB_kJ"]
-        note = "E_SI_kJ = E_KB_END_kJ - E_KB0_kJ + W_DB_kJ (eq. 2) computed from the table's values" + (
-            "" if finite("E_KB0_kJ") else " with E_KB0_kJ = 0 (not given: struck car taken at rest)")
-        record[NOTES_COLUMN] = "; ".join(n for n in (record.get(NOTES_COLUMN) or "", note) if n)
-
-
-def experiments_table(tests: Sequence[Mapping[str, Any]], cwd: str | Path | None = None,
-                      fetch: bool = False) -> pd.DataFrame:
-    """Derive the metrics of every configured crash test into one table.
-
-    Parameters
-    ----------
-    tests : sequence of mappings
-        The ``experiments.tests`` entries (see :func:`check_experiments`): ``{nhtsa: path,
-        options: {...}}`` and ``{nhtsa_test: N, format: ..., options: {...}}`` are one test,
-        read by :func:`sidecrash.experiment.metrics_from_test` with the options as keyword
-        arguments; ``{table: path}`` gives one row per table row
-        (:func:`sidecrash.experiment.metrics_table`).
-    cwd : str or Path, optional
-        Folder that relative paths are resolved against (default: the working directory).
-    fetch : bool
-        Fetch an ``nhtsa_test`` that is not in the cache (:func:`sidecrash.fetch.fetch_test`;
-        the ``experiments.fetch`` setting). A test that cannot be fetched stops the run with
-        one :class:`InputError` naming the entry (it is not recorded as a failed row, so a
-        rerun tries again).
-
-    Returns
-    -------
-    pandas.DataFrame
-        :data:`EXPERIMENT_COLUMNS` (``experiment`` 0.., ``entry`` the config index, ``row`` the
-        row within a table, ``input_kind``, ``input_path``, ``status`` ok/failed, ``error``,
-        ``source``), then :data:`EXPERIMENT_METRICS` (the simulation summary's names; NaN where
-        a test does not give them), then the other columns of the tests sorted by name (numbers
-        float64, text str). An NHTSA test that cannot be derived is a ``failed`` row with the
-        error text (the others are kept). Where a table gives E_KB_END_kJ and W_DB_kJ but not
-        E_SI_kJ, E_SI follows from eq. 2 (noted in ``notes``).
-    """
-    from . import experiment
-    from . import fetch as fetching
-
-    config = dict(DEFAULT_EXPERIMENTS, tests=list(tests), fetch=bool(fetch))
-    entries = check_experiments(config, cwd, read_tables=False)
-    records = []
-    for entry in entries:
-        if entry.kind == "nhtsa_test" and not entry.resolved.is_dir():
-            try:
-                fetching.fetch_test(entry.test_no, entry.fmt)
-            except InputError as exc:
-                raise InputError(f"experiments.tests[{entry.index}].nhtsa_test: {exc.field}", exc.value,
-                                 exc.allowed) from None
-            log.info("experiments.tests[%d]: fetched NHTSA test %d (%s) into %s", entry.index, entry.test_no,
-                     entry.fmt, entry.resolved)
-        if entry.kind in NHTSA_KINDS:
-            try:
-                metrics = experiment.metrics_from_test(entry.resolved, **entry.options)
-            except Exception as exc:  # noqa: BLE001 - a test that fails is recorded, not fatal
-                error = f"{type(exc).__name__}: {exc}"
-                log.warning("experiments.tests[%d] %s failed: %s\n%s", entry.index, entry.path, error, traceback.format_exc())
-                records.append(_experiment_record(entry, 0, None, error))
-            else:
-                records.append(_experiment_record(entry, 0, metrics, None))
-                log.info("experiments.tests[%d] %s: %s, E_SI = %.4g kJ", entry.index, entry.path,
-                         metrics.get("source"), metrics.get("E_SI_kJ", float("nan")))
-        else:
-            table = experiment.metrics_table(entry.resolved)
-            for row, values in enumerate(table.to_dict(orient="records")):
-                record = _experiment_record(entry, row, values, None)
-                _fill_energy(record)
-                records.append(record)
-            log.info("experiments.tests[%d] %s: %d rows", entry.index, entry.path, len(table))
-    return _order_experiment_columns(pd.DataFrame.from_records(records))
-
-
-def _order_experiment_columns(frame: pd.DataFrame) -> pd.DataFrame:
-    from . import experiment
-
-    frame = frame.copy()
-    frame.insert(0, "experiment", np.arange(len(frame), dtype="int64"))
-    for column in (*EXPERIMENT_COLUMNS, *EXPERIMENT_METRICS, NOTES_COLUMN):
-        if column not in frame.columns:
-            frame[column] = pd.Series([None] * len(frame), dtype=object) if column in (ERROR_COLUMN,) else (
-                "" if column in ("source", NOTES_COLUMN, "input_kind", "input_path", STATUS_COLUMN) else np.nan)
-    leading = [*EXPERIMENT_COLUMNS, *EXPERIMENT_METRICS]
-    rest = sorted(c for c in frame.columns if c not in leading)
-    frame = frame[[*leading, *rest]]
-    text = {"source", "input_kind", "input_path", STATUS_COLUMN, *experiment.TEXT_COLUMNS}
-    for column in frame.columns:
-        if column in ("experiment", "entry", "row"):
-            frame[column] = frame[column].astype("int64")
-        elif column == ERROR_COLUMN:
-            frame[column] = frame[column].astype(object).where(frame[STATUS_COLUMN] == STATUS_FAILED, None)
-        elif column in text:
-            frame[column] = frame[column].where(frame[column].notna(), "").astype(str)
-        else:
-            frame[column] = pd.to_numeric(frame[column], errors="coerce").astype("float64")
-    return frame.reset_index(drop=True)
-
-
-def write_experiments(tests: Sequence[Mapping[str, Any]], output: str | Path,
-                      cwd: str | Path | None = None, allow_failed: bool = False, fetch: bool = False,
-                      metadata: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """Derive :func:`experiments_table` (fetching missing tests with ``fetch``) and write it as
-    Parquet (atomic, byte-stable; ``metadata``: its Parquet key-value metadata).
-
-    Parameters
-    ----------
-    allow_failed : bool
-        Write the table even when a test cannot be derived (its row has ``status`` failed);
-        False (the config's ``experiments.allow_failed_tests`` default): such a test is an
-        :class:`InputError` naming it, and nothing is written.
-    fetch : bool
-        Download ``nhtsa_test`` entries missing from the cache (``experiments.fetch``).
-    """
-    frame = experiments_table(tests, cwd, fetch=fetch)
-    failed = frame.loc[frame[STATUS_COLUMN] == STATUS_FAILED]
-    if len(failed) and not allow_failed:
-        first = failed.iloc[0]
-        raise InputError(f"experiments.tests[{int(first['entry'])}] ({first['input_path']})", first[ERROR_COLUMN],
-                         f"a test that can be derived ({len(failed)} of {len(frame)} cannot), or "
-                         "experiments.allow_failed_tests: true to record it as failed")
-    n_failed = len(failed)
-    log.info("%d experiments, %d failed, %d with E_SI", len(frame), n_failed, int(np.isfinite(frame["E_SI_kJ"]).sum()))
-    atomic_write_parquet(output, frame, metadata)
-    return frame
-
-
-# --------------------------------------------------------------------------------------------
-# Energy balance: crash tests against the model at the same E_SI (the paper's Table 5)
-# --------------------------------------------------------------------------------------------
-
-#: Columns of the energy-balance comparison, in order.
-ENERGY_BALANCE_COLUMNS = (
-    "experiment", "source", "struck_mass_kg", "E_SI_kJ", "E_KB_star_kJ", "W_DB_kJ", "W_DA_kJ", "W_DAB_kJ",
-    "model_struck_mass_kg", "model_n_scenarios", "model_E_SI_min_kJ", "model_E_SI_max_kJ",
-    "model_E_KB_star_kJ", "model_W_DB_kJ", "model_W_DA_kJ", "model_W_DAB_kJ",
-    "diff_E_KB_star_kJ", "diff_W_DB_kJ", "diff_W_DAB_kJ", "method", "notes",
-)
-
-#: How the model's values are found (the ``method`` column).
-ENERGY_BALANCE_METHOD = (
-    "model values linearly interpolated in E_SI between the study's successful scenarios of the "
-    "struck-car mass class (the study's struck mass nearest to the test's, within "
-    "experiments.mass_class_tolerance_kg), sorted by E_SI, scenarios of equal E_SI averaged; no "
-    "extrapolation; the other grid axes (striking mass and speed, offset, angle, friction) are not matched"
-)
-
-
-def energy_balance_comparison(simulations: pd.DataFrame, experiments: pd.DataFrame,
-                              mass_class_tolerance_kg: float = DEFAULT_EXPERIMENTS["mass_class_tolerance_kg"]) -> pd.DataFrame:
-    """The paper's Table 5: each crash test's energy balance beside the model's at the same E_SI.
-
-    For every test: the test's E_SI, E_KB*(t_END) =
-    E_KB_END - E_KB0 (E_KB0 = 0 when not given, noted), W_DB and, where the test gives W_DA_kJ,
-    W_DA and W_DAB = W_DA + W_DB; and the model's E_KB*, W_DB, W_DA and W_DAB at that E_SI,
-    interpolated as :data:`ENERGY_BALANCE_METHOD` says. ``diff_*`` are model minus test [kJ].
-
-    Parameters
-    ----------
-    simulations : pandas.DataFrame
-        The study table (``status``, ``struck_mass_kg``, ``E_SI_kJ``, ``E_KB0_kJ``,
-        ``E_KB_END_kJ``, ``W_DB_kJ``, ``W_DA_kJ``).
-    experiments : pandas.DataFrame
-        From :func:`experiments_table`.
-    mass_class_tolerance_kg : float
-        Largest difference between a test's struck mass and the study's struck mass of its
-        class [kg]; a test without a struck mass takes the study's only struck mass.
-
-    Returns
-    -------
-    pandas.DataFrame
-        :data:`ENERGY_BALANCE_COLUMNS`, one row per test (energies in kJ, masses in kg); model
-        columns NaN with a note where no class or E_SI range covers the test; a test that could
-        not be derived (``status`` failed) is a row of NaN whose note gives the error.
-    """
-    tolerance = _positive("experiments.mass_class_tolerance_kg", mass_class_tolerance_kg)
-    ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK] if STATUS_COLUMN in simulations else simulations
-    classes = {}
-    for mass, rows in ok.groupby("struck_mass_kg", sort=True):
-        e_kb = (rows["E_KB_END_kJ"] - rows["E_KB0_kJ"]).to_numpy(dtype=float)
-        table = pd.DataFrame({"E_SI": rows["E_SI_kJ"].to_numpy(dtype=float), "E_KB": e_kb,
-                              "W_DB": rows["W_DB_kJ"].to_numpy(dtype=float), "W_DA": rows["W_DA_kJ"].to_numpy(dtype=float)})
-        table = table.loc[np.isfinite(table.to_numpy()).all(axis=1)].groupby("E_SI", sort=True).mean().reset_index()
-        if not table.empty:
-            classes[float(mass)] = table
-    masses = np.array(sorted(classes), dtype=float)
-    records = []
-    nan = float("nan")
-    for test in experiments.to_dict(orient="records"):
-        if test.get(STATUS_COLUMN, STATUS_OK) != STATUS_OK:
-            record = {column: nan for column in ENERGY_BALANCE_COLUMNS}
-            record.update(experiment=int(test["experiment"]), source=str(test.get("source", "")), model_n_scenarios=0,
-                          method=ENERGY_BALANCE_METHOD, notes=f"test not derived: {test.get(ERROR_COLUMN)}")
-            records.append(record)
-            continue
-        e_si = float(test.get("E_SI_kJ", nan))
-        notes = []
-        e_kb0 = float(test.get("E_KB0_kJ", nan))
-        if not math.isfinite(e_kb0):
-            notes.append("E_KB0_kJ not given: struck car taken at rest")
-            e_kb0 = 0.0
-        e_kb = float(test.get("E_KB_END_kJ", nan)) - e_kb0
-        w_db = float(test.get("W_DB_kJ", nan))
-        w_da = float(test.get("W_DA_kJ", nan)) if "W_DA_kJ" in test else nan
-        mass = float(test.get("struck_mass_kg", nan))
-        record = {"experiment": int(test["experiment"]), "source": str(test.get("source", "")), "struck_mass_kg": mass,
-                  "E_SI_kJ": e_si, "E_KB_star_kJ": e_kb, "W_DB_kJ": w_db, "W_DA_kJ": w_da, "W_DAB_kJ": w_da + w_db,
-                  "model_struck_mass_kg": nan, "model_n_scenarios": 0, "model_E_SI_min_kJ": nan, "model_E_SI_max_kJ": nan,
-                  "model_E_KB_star_kJ": nan, "model_W_DB_kJ": nan, "model_W_DA_kJ": nan, "model_W_DAB_kJ": nan,
-                  "method": ENERGY_BALANCE_METHOD}
-        chosen = None
-        if masses.size == 0:
-            notes.append("no successful study scenario")
-        elif math.isfinite(mass):
-            nearest = float(masses[np.argmin(np.abs(masses - mass))])
-            if abs(nearest - mass) <= tolerance:
-                chosen = nearest
-            else:
-                notes.append(f"struck mass {mass:g} kg is more than {tolerance:g} kg from the study's struck masses "
-                             + ", ".join(f"{m:g}" for m in masses) + " kg: no mass class")
-        elif masses.size == 1:
-            chosen = float(masses[0])
-            notes.append(f"struck mass not given: the study's {chosen:g} kg taken")
-        else:
-            notes.append("struck mass not given and the study has several: no mass class")
-        if chosen is not None:
-            table = classes[chosen]
-            lo, hi = float(table["E_SI"].iloc[0]), float(table["E_SI"].iloc[-1])
-            record.update(model_struck_mass_kg=chosen, model_n_scenarios=int(len(table)), model_E_SI_min_kJ=lo,
-                          model_E_SI_max_kJ=hi)
-            if not math.isfinite(e_si):
-                notes.append("no E_SI for this test: no model values")
-            elif not lo <= e_si <= hi:
-                notes.append(f"E_SI {e_si:.4g} kJ outside the study's {lo:.4g}-{hi:.4g} kJ for struck mass "
-                             f"{chosen:g} kg: not extrapolated")
-            else:
-                values = {key: float(np.interp(e_si, table["E_SI"], table[key])) for key in ("E_KB", "W_DB", "W_DA")}
-                record.update(model_E_KB_star_kJ=values["E_KB"], model_W_DB_kJ=values["W_DB"],
-                              model_W_DA_kJ=values["W_DA"], model_W_DAB_kJ=values["W_DA"] + values["W_DB"])
-        record["diff_E_KB_star_kJ"] = record["model_E_KB_star_kJ"] - e_kb
-        record["diff_W_DB_kJ"] = record["model_W_DB_kJ"] - w_db
-        record["diff_W_DAB_kJ"] = record["model_W_DAB_kJ"] - record["W_DAB_kJ"]
-        if not math.isfinite(w_da):
-            notes.append("W_DA not given by the test: W_DAB not compared")
-        record["notes"] = "; ".join(notes)
-        records.append(record)
-    frame = pd.DataFrame.from_records(records, columns=list(ENERGY_BALANCE_COLUMNS))
-    frame = frame.astype({"experiment": "int64", "model_n_scenarios": "int64", "source": str, "method": str, "notes": str})
-    numeric = [c for c in ENERGY_BALANCE_COLUMNS if c not in ("experiment", "model_n_scenarios", "source", "method", "notes")]
-    frame[numeric] = frame[numeric].astype("float64")
-    return frame
-
-
-def write_energy_balance_comparison(simulations_path: str | Path, experiments_path: str | Path,
-                                    mass_class_tolerance_kg: float, output: str | Path) -> pd.DataFrame:
-    """Compute :func:`energy_balance_comparison` from the study files and write it as CSV (atomic)."""
-    from .atomic import atomic_write_csv
-
-    frame = energy_balance_comparison(pd.read_parquet(simulations_path), pd.read_parquet(experiments_path),
-                                      mass_class_tolerance_kg)
-    log.info("%d tests compared, %d with model values", len(frame), int(np.isfinite(frame["model_E_KB_star_kJ"]).sum()))
-    atomic_write_csv(output, frame)
-    return frame

@@ -9,9 +9,10 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 from snakemake.utils import min_version
 
-from sidecrash import literature, paths, riskfit, study, studyconfig
+from sidecrash import literature, paths, studyconfig
 from sidecrash.errors import InputError
-from sidecrash.plotting import EXAMPLE_FIGURES, STUDY_FIGURES
+from sidecrash.study.gather import CHECKSUM_SUFFIX, DAMAGED_FOLDER, damaged_chunks, quarantine
+from sidecrash.study.grid import chunk_label, n_chunks, read_grid
 
 min_version("8.0")
 
@@ -33,11 +34,12 @@ except InputError as exc:
 for warning in CHECKED.warnings:
     logger.warning(f"Configuration: {warning}")
 
+#: The study grid, built once here (rule grid writes it).
 GRID = CHECKED.grid
 EXPERIMENT_FILES = CHECKED.experiment_files
 
 #: Zero-padded labels of the study's chunks ("0000", "0001", ...).
-CHUNKS = [study.chunk_label(k) for k in range(study.n_chunks(GRID))]
+CHUNKS = [chunk_label(k) for k in range(n_chunks(GRID))]
 
 #: Output folders of this config: results/<output.name>/, reports/<output.name>/ (sidecrash.paths).
 DIRS = paths.study_dirs(config["output"])
@@ -48,33 +50,36 @@ def result(relative):
     return DIRS.result(relative)
 
 
+#: A chunk's summary table and its time-history part ({chunk}: the label), the outputs of rule
+#: simulate_chunk; named here because the damaged-chunk check below runs before the rules exist.
+CHUNK_SUMMARY = result("chunks/chunk_{chunk}.parquet")
+CHUNK_TIMESERIES = result("timeseries/chunk={chunk}/part-0.parquet")
+
+
 def chunk_outputs():
     """Outputs of one simulate_chunk job: its summary table, its checksum file (written by
-    sidecrash.study.write_chunk beside the table) and, if kept, its time histories."""
-    outputs = {
-        "summary": result("chunks/chunk_{chunk}.parquet"),
-        "checksum": result(f"chunks/chunk_{{chunk}}.parquet{study.CHECKSUM_SUFFIX}"),
-    }
+    sidecrash.study.runner.write_chunk beside the table) and, if kept, its time histories."""
+    outputs = {"summary": CHUNK_SUMMARY, "checksum": f"{CHUNK_SUMMARY}{CHECKSUM_SUFFIX}"}
     if config["study"]["timeseries"]:
-        outputs["timeseries"] = result("timeseries/chunk={chunk}/part-0.parquet")
+        outputs["timeseries"] = CHUNK_TIMESERIES
     return outputs
 
 
 def chunk_summaries():
     """Summary tables of every chunk (input of the gather rule)."""
-    return expand(result("chunks/chunk_{chunk}.parquet"), chunk=CHUNKS)
+    return expand(CHUNK_SUMMARY, chunk=CHUNKS)
 
 
 def chunk_checksums():
     """Checksum files of every chunk (targets: a missing one rebuilds its chunk)."""
-    return [f"{path}{study.CHECKSUM_SUFFIX}" for path in chunk_summaries()]
+    return [f"{path}{CHECKSUM_SUFFIX}" for path in chunk_summaries()]
 
 
 def timeseries_parts():
     """Time-history parts of every chunk (empty unless study.timeseries is true)."""
     if not config["study"]["timeseries"]:
         return []
-    return expand(result("timeseries/chunk={chunk}/part-0.parquet"), chunk=CHUNKS)
+    return expand(CHUNK_TIMESERIES, chunk=CHUNKS)
 
 
 # A damaged chunk (truncated, edited, not matching its checksum or grid.json) is moved to
@@ -83,12 +88,12 @@ def timeseries_parts():
 # simulations.parquet is an update() output: if gathering fails, Snakemake restores the old one.
 if Path(result("grid.json")).exists():
     try:
-        _DAMAGED = study.damaged_chunks(study.read_grid(result("grid.json")), chunk_summaries(), timeseries_parts())
+        _DAMAGED = damaged_chunks(read_grid(result("grid.json")), chunk_summaries(), timeseries_parts())
     except InputError as exc:
         _DAMAGED = {Path(result("grid.json")): str(exc)}
     for _path, _problem in _DAMAGED.items():
-        logger.warning(f"Damaged {_path}: {_problem}; moved to {result(study.DAMAGED_FOLDER)}/, rebuilt by this run")
-    study.quarantine(list(_DAMAGED), Path(result(study.DAMAGED_FOLDER)))
+        logger.warning(f"Damaged {_path}: {_problem}; moved to {result(DAMAGED_FOLDER)}/, rebuilt by this run")
+    quarantine(list(_DAMAGED), Path(result(DAMAGED_FOLDER)))
 
 
 def figure(name):
@@ -118,23 +123,23 @@ def all_outputs():
     """Every output of the study, the intermediate ones too (grid, chunks, the example run), so
     that a deleted or damaged intermediate is rebuilt, and what depends on it with it."""
     return [
-        result("grid.json"),
+        rules.grid.output.grid,
         *chunk_summaries(),
         *chunk_checksums(),
         rules.simulate_example.output.timeseries,
         rules.simulate_example.output.summary,
-        result("simulations.parquet"),
-        result("risk_coefficients.csv"),
-        result("delta_v_table.csv"),
-        result("experiments.parquet"),
-        result("risk_coefficients_experiments.csv"),
-        result("energy_balance_comparison.csv"),
-        result("literature_reference_marks.csv"),
-        *([result("validation.csv")] if config["validation"]["enabled"] else []),
+        rules.gather_simulations.output.simulations,
+        rules.fit_risk.output.coefficients,
+        rules.delta_v_table.output.table,
+        rules.experiments.output.experiments,
+        rules.fit_risk_experiments.output.coefficients,
+        rules.energy_balance_comparison.output.table,
+        rules.literature_marks.output.marks,
+        *([rules.validate.output.table] if config["validation"]["enabled"] else []),
         *timeseries_parts(),
-        *(figure(name) for name in STUDY_FIGURES),
-        *(figure(name) for name in EXAMPLE_FIGURES),
-        *([result("side_test_comparison.csv"), figure("fig_side_tests"), figure("fig_field_risk")]
+        *rules.plot_study.output,
+        *rules.plot_example.output,
+        *([rules.side_test_comparison.output.table, *rules.plot_side_tests.output]
           if config["side_tests"]["enabled"] else []),
         *report_outputs(),
     ]
@@ -145,22 +150,21 @@ def side_test_scenarios():
     return [test["scenario"] for test in config["side_tests"]["tests"]]
 
 
-def uncertainty_chunks():
-    """Chunk files of the uncertainty design (its size follows from the config)."""
+def uncertainty_chunk_labels():
+    """Labels of the uncertainty design's chunks ("0000", ...; the design's size follows from the
+    config)."""
     from sidecrash import uncertainty
 
     cfg = config["uncertainty"]
     n = uncertainty.design_size(cfg, len(uncertainty.load_inputs(cfg["inputs"]).inputs))
     size = int(cfg["chunk_size"])
-    return [result(f"uncertainty/chunks/chunk_{k:04d}.parquet") for k in range((n + size - 1) // size)]
+    return [f"{k:04d}" for k in range((n + size - 1) // size)]
 
 
 def report_outputs():
     """The report's pages (rules in plots.smk): provenance, paper versus model, tables, front page."""
-    return [result("provenance.json"), result("paper_vs_model.csv"), table_page("paper_vs_model"),
-            *(table_page(n) for n in TABLE_PAGES),
-            f"{DIRS.reports}/front_page.rst", table_page("provenance"), figure_file("example_animation", "gif"),
-            table_page("example_animation")]
+    return [rules.provenance.output.provenance, *rules.paper_vs_model.output, *rules.table_pages.output,
+            *rules.front_page.output, *rules.animate_example.output]
 
 
 # Report: categories, table pages and captions (rules in plots.smk).
@@ -188,18 +192,21 @@ def caption_text(name):
 #: Folder of the caption files.
 CAPTIONS_DIR = os.path.join(workflow.current_basedir, "..", "report")
 
-#: Tables shown as HTML pages in the report: name -> (CSV file, title).
-TABLE_PAGES = {
-    "risk_coefficients": (result("risk_coefficients.csv"), "Risk curves of eq. 27 (the paper's Table 4)"),
-    "delta_v_table": (result("delta_v_table.csv"), "Risks for a Delta-V of the struck car (the paper's Table 6)"),
-    "risk_coefficients_experiments": (result("risk_coefficients_experiments.csv"), "Eq. 27 fitted to the crash tests"),
-    "energy_balance_comparison": (result("energy_balance_comparison.csv"), "Energy balance, tests and model (Table 5)"),
-    "literature_reference_marks": (result("literature_reference_marks.csv"), "Cited literature reference marks"),
-    **({"validation": (result("validation.csv"), "Validation of the parameter set")}
-       if config["validation"]["enabled"] else {}),
-    **({"side_test_comparison": (result("side_test_comparison.csv"), "Standard side tests beside published figures")}
-       if config["side_tests"]["enabled"] else {}),
-}
+def table_pages():
+    """Tables shown as HTML pages in the report: name -> (CSV file, title); the CSV files are the
+    outputs of the rules that write them (so plots.smk is included after those)."""
+    return {
+        "risk_coefficients": (rules.fit_risk.output.coefficients, "Risk curves of eq. 27 (the paper's Table 4)"),
+        "delta_v_table": (rules.delta_v_table.output.table, "Risks for a Delta-V of the struck car (the paper's Table 6)"),
+        "risk_coefficients_experiments": (rules.fit_risk_experiments.output.coefficients, "Eq. 27 fitted to the crash tests"),
+        "energy_balance_comparison": (rules.energy_balance_comparison.output.table, "Energy balance, tests and model (Table 5)"),
+        "literature_reference_marks": (rules.literature_marks.output.marks, "Cited literature reference marks"),
+        **({"validation": (rules.validate.output.table, "Validation of the parameter set")}
+           if config["validation"]["enabled"] else {}),
+        **({"side_test_comparison": (rules.side_test_comparison.output.table,
+                                     "Standard side tests beside published figures")}
+           if config["side_tests"]["enabled"] else {}),
+    }
 
 
 def table_page(name):

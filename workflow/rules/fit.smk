@@ -3,7 +3,7 @@
 
 rule fit_risk:
     input:
-        simulations=result("simulations.parquet"),
+        simulations=rules.gather_simulations.output.simulations,
     output:
         coefficients=result("risk_coefficients.csv"),  # shown as HTML: rule table_pages
     params:
@@ -21,8 +21,8 @@ rule fit_risk:
 
 rule delta_v_table:
     input:
-        simulations=result("simulations.parquet"),
-        coefficients=result("risk_coefficients.csv"),
+        simulations=rules.gather_simulations.output.simulations,
+        coefficients=rules.fit_risk.output.coefficients,
     output:
         table=result("delta_v_table.csv"),  # shown as HTML: rule table_pages
     params:

@@ -4,11 +4,11 @@
 
 rule plot_study:
     input:
-        simulations=result("simulations.parquet"),
-        coefficients=result("risk_coefficients.csv"),
-        experiments=result("experiments.parquet"),
-        experiment_coefficients=result("risk_coefficients_experiments.csv"),
-        marks=result("literature_reference_marks.csv"),
+        simulations=rules.gather_simulations.output.simulations,
+        coefficients=rules.fit_risk.output.coefficients,
+        experiments=rules.experiments.output.experiments,
+        experiment_coefficients=rules.fit_risk_experiments.output.coefficients,
+        marks=rules.literature_marks.output.marks,
     output:
         fig17a_energy_shares=report(
             figure("fig17a_energy_shares"),
@@ -45,8 +45,8 @@ rule plot_study:
 
 rule plot_example:
     input:
-        timeseries=result("example/timeseries.parquet"),
-        summary=result("example/summary.json"),
+        timeseries=rules.simulate_example.output.timeseries,
+        summary=rules.simulate_example.output.summary,
     output:
         fig12b_energy_time=report(
             figure("fig12b_energy_time"),
@@ -97,11 +97,11 @@ rule plot_example:
 
 
 # The report's tables and front page: provenance, paper versus model, the CSV tables as HTML
-# (TABLE_PAGES, CATEGORIES and the helpers in common.smk).
+# (table_pages(), CATEGORIES and the helpers in common.smk).
 
 rule provenance:
     input:
-        simulations=result("simulations.parquet"),
+        simulations=rules.gather_simulations.output.simulations,
     output:
         provenance=result("provenance.json"),
     log:
@@ -117,10 +117,10 @@ rule provenance:
 
 rule paper_vs_model:
     input:
-        simulations=result("simulations.parquet"),
-        coefficients=result("risk_coefficients.csv"),
-        delta_v=result("delta_v_table.csv"),
-        validation=[result("validation.csv")] if config["validation"]["enabled"] else [],
+        simulations=rules.gather_simulations.output.simulations,
+        coefficients=rules.fit_risk.output.coefficients,
+        delta_v=rules.delta_v_table.output.table,
+        validation=[rules.validate.output.table] if config["validation"]["enabled"] else [],
     output:
         table=result("paper_vs_model.csv"),
         html=report(
@@ -141,15 +141,15 @@ rule paper_vs_model:
 
 rule table_pages:
     input:
-        **{name: csv for name, (csv, _) in TABLE_PAGES.items()},
+        **{name: csv for name, (csv, _) in table_pages().items()},
     output:
         **{
             name: report(table_page(name), caption=caption(name), category=CATEGORIES["tables"])
-            for name in TABLE_PAGES
+            for name in table_pages()
         },
     params:
-        titles={name: title for name, (_, title) in TABLE_PAGES.items()},
-        captions={name: caption_text(name) for name in TABLE_PAGES},
+        titles={name: title for name, (_, title) in table_pages().items()},
+        captions={name: caption_text(name) for name in table_pages()},
     log:
         result("logs/table_pages.log"),
     threads: 1
@@ -163,8 +163,8 @@ rule table_pages:
 
 rule front_page:
     input:
-        paper_vs_model=result("paper_vs_model.csv"),
-        provenance=result("provenance.json"),
+        paper_vs_model=rules.paper_vs_model.output.table,
+        provenance=rules.provenance.output.provenance,
     output:
         front_page=f"{DIRS.reports}/front_page.rst",
         provenance_page=report(
@@ -187,8 +187,8 @@ rule front_page:
 
 rule animate_example:
     input:
-        timeseries=result("example/timeseries.parquet"),
-        summary=result("example/summary.json"),
+        timeseries=rules.simulate_example.output.timeseries,
+        summary=rules.simulate_example.output.summary,
     output:
         gif=figure_file("example_animation", "gif"),
         page=report(

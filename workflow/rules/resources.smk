@@ -29,6 +29,8 @@
 import json
 import math
 
+from sidecrash.columns import SCENARIO_COLUMN
+
 #: Fixed cost of one job: interpreter start, imports, reading the grid file [s]. Measured
 #: 1.3 s for a script here, 10-20 s for a job of a group job (snakemake parses the workflow
 #: again for every job); the allowance covers a cold start from a shared file system.
@@ -94,7 +96,7 @@ localrules:
 
 def _solver_steps():
     """RK4 steps of one grid scenario (the solver settings are the base scenario's) [-]."""
-    solver = json.loads(GRID[study.SCENARIO_COLUMN].iloc[0])["solver"]
+    solver = json.loads(GRID[SCENARIO_COLUMN].iloc[0])["solver"]
     return solver["t_max_s"] / solver["time_step_s"]
 
 
@@ -146,7 +148,7 @@ SIDE_TEST_RESOURCES = {"mem_mb": TABLE_BASE_MB,
                        "runtime": runtime_min(3 * SCENARIO_CPU_S * len(config["side_tests"]["tests"]))}
 
 #: Rows of the uncertainty design [-] (its chunk files follow from the config, common.smk).
-N_UNCERTAINTY = len(uncertainty_chunks()) * config["uncertainty"]["chunk_size"]
+N_UNCERTAINTY = len(uncertainty_chunk_labels()) * config["uncertainty"]["chunk_size"]
 
 #: Tables of the uncertainty design (design, gather, analysis with bootstrap, figures) [MB, min].
 UNCERTAINTY_TABLE_RESOURCES = table_resources(N_UNCERTAINTY)

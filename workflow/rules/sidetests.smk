@@ -27,8 +27,8 @@ rule side_test_comparison:
 
 rule plot_side_tests:
     input:
-        comparison=result("side_test_comparison.csv"),
-        simulations=result("simulations.parquet"),
+        comparison=rules.side_test_comparison.output.table,
+        simulations=rules.gather_simulations.output.simulations,
     output:
         side_tests=report(
             figure("fig_side_tests"),

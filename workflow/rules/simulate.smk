@@ -5,7 +5,7 @@ rule grid:
     output:
         grid=result("grid.json"),
     params:
-        study=config["study"],
+        grid=GRID,  # built once, when the workflow is parsed (common.smk); a changed grid reruns the rule
     log:
         result("logs/grid.log"),
     threads: 1
@@ -19,7 +19,7 @@ rule grid:
 
 rule simulate_chunk:
     input:
-        grid=result("grid.json"),
+        grid=rules.grid.output.grid,
     output:
         **chunk_outputs(),
     log:
@@ -39,7 +39,7 @@ rule simulate_chunk:
 
 rule gather_simulations:
     input:
-        grid=result("grid.json"),
+        grid=rules.grid.output.grid,
         chunks=chunk_summaries(),
     output:
         simulations=update(result("simulations.parquet")),

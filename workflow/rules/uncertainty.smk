@@ -22,7 +22,7 @@ rule uncertainty_chunk:
     group:
         "uncertainty"
     input:
-        design=result("uncertainty/design.parquet"),
+        design=rules.uncertainty_design.output.design,
     output:
         chunk=result("uncertainty/chunks/chunk_{chunk}.parquet"),
     params:
@@ -42,8 +42,8 @@ rule uncertainty_chunk:
 
 rule uncertainty_gather:
     input:
-        design=result("uncertainty/design.parquet"),
-        chunks=uncertainty_chunks(),
+        design=rules.uncertainty_design.output.design,
+        chunks=expand(rules.uncertainty_chunk.output.chunk, chunk=uncertainty_chunk_labels()),
     output:
         runs=result("uncertainty/runs.parquet"),
     log:
@@ -59,7 +59,7 @@ rule uncertainty_gather:
 
 rule uncertainty_analyse:
     input:
-        runs=result("uncertainty/runs.parquet"),
+        runs=rules.uncertainty_gather.output.runs,
     output:
         sensitivity=report(result("uncertainty/sensitivity.csv"), caption=caption("uncertainty_sensitivity"),
                            category=CATEGORIES["uncertainty"]),
@@ -82,7 +82,7 @@ rule uncertainty_analyse:
 
 rule sufficiency:
     input:
-        simulations=result("simulations.parquet"),
+        simulations=rules.gather_simulations.output.simulations,
     output:
         table=report(result("uncertainty/sufficiency.csv"), caption=caption("uncertainty_sufficiency"),
                      category=CATEGORIES["uncertainty"]),
@@ -101,11 +101,11 @@ rule sufficiency:
 
 rule plot_uncertainty:
     input:
-        bands=result("uncertainty/risk_bands.csv"),
-        sensitivity=result("uncertainty/sensitivity.csv"),
-        sufficiency=result("uncertainty/sufficiency.csv"),
-        coefficients=result("risk_coefficients.csv"),
-        simulations=result("simulations.parquet"),
+        bands=rules.uncertainty_analyse.output.bands,
+        sensitivity=rules.uncertainty_analyse.output.sensitivity,
+        sufficiency=rules.sufficiency.output.table,
+        coefficients=rules.fit_risk.output.coefficients,
+        simulations=rules.gather_simulations.output.simulations,
     output:
         bands=report(figure("fig_risk_bands"), caption=caption("fig_risk_bands"), category=CATEGORIES["uncertainty"]),
         sensitivity=report(figure("fig_sensitivity"), caption=caption("fig_sensitivity"), category=CATEGORIES["uncertainty"]),

@@ -1,7 +1,7 @@
-"""Snakemake script of rule fit_risk_experiments: eq.-27 curves of the crash tests (sidecrash.riskfit)."""
+"""Snakemake script of rule fit_risk_experiments: eq.-27 curves of the crash tests (sidecrash.analysis.riskfit)."""
 import logging
 
-from sidecrash import riskfit
+from sidecrash.analysis import riskfit
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
 logging.captureWarnings(True)

@@ -3,7 +3,8 @@ import logging
 
 import pandas as pd
 
-from sidecrash import riskfit, uncertainty
+from sidecrash import uncertainty
+from sidecrash.analysis import riskfit
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
 logging.captureWarnings(True)

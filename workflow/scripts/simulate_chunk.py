@@ -1,16 +1,17 @@
-"""Snakemake script of rule simulate_chunk: simulate one chunk of the grid (sidecrash.study).
+"""Snakemake script of rule simulate_chunk: simulate one chunk of the grid (sidecrash.study.runner).
 
 A scenario that fails is recorded (status, error) in the chunk table; see the log for the
 traceback.
 """
 import logging
 
-from sidecrash import provenance, study
+from sidecrash import provenance
+from sidecrash.study import runner
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
 logging.captureWarnings(True)
 
-study.write_chunk(
+runner.write_chunk(
     grid_path=snakemake.input.grid,
     chunk=snakemake.wildcards.chunk,
     summary_path=snakemake.output.summary,

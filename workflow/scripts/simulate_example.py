@@ -1,12 +1,13 @@
-"""Snakemake script of rule simulate_example: the example collision (sidecrash.study)."""
+"""Snakemake script of rule simulate_example: the example collision (sidecrash.study.example)."""
 import logging
 
-from sidecrash import provenance, study
+from sidecrash import provenance
+from sidecrash.study import example
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
 logging.captureWarnings(True)
 
-study.write_example(
+example.write_example(
     overrides=snakemake.params.scenario,
     timeseries_path=snakemake.output.timeseries,
     summary_path=snakemake.output.summary,

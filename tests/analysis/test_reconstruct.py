@@ -13,7 +13,7 @@ from scipy.stats import norm
 
 from sidecrash.cli import main
 from sidecrash.errors import InputError
-from sidecrash.reconstruct import energy_from_outcomes, energy_from_risk, risk_at_energy
+from sidecrash.analysis.reconstruct import energy_from_outcomes, energy_from_risk, risk_at_energy
 
 Z95 = norm.ppf(0.975)
 
