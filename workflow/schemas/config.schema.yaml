@@ -2,10 +2,11 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sidecrash study configuration
 description: >
   Configuration of the sidecrash study workflow (config/config.yaml, config/ci.yaml). Every
-  object rejects unknown keys; missing keys take the defaults given here, which are the same
-  as sidecrash.study.DEFAULT_STUDY, sidecrash.riskfit.DEFAULT_FIT,
-  sidecrash.riskfit.DEFAULT_DELTA_V, sidecrash.study.DEFAULT_EXPERIMENTS and
-  sidecrash.plotting.DEFAULT_PLOTS. Scenario overrides (study.base_scenario,
+  object rejects unknown keys; missing keys take the defaults given here, the only place they
+  are stated (sidecrash.study.grid.DEFAULT_STUDY, sidecrash.analysis.riskfit.DEFAULT_FIT and
+  sidecrash.analysis.delta_v.DEFAULT_DELTA_V are read from here; sidecrash.studyconfig.check_section
+  validates a section given from Python with its node here). sidecrash.study.experiments.DEFAULT_EXPERIMENTS
+  and sidecrash.plotting.DEFAULT_PLOTS repeat theirs. Scenario overrides (study.base_scenario,
   example.scenario) are checked key by key by sidecrash.Scenario when the workflow is parsed.
 type: object
 additionalProperties: false
@@ -200,7 +201,7 @@ properties:
       the simulation summary's column names plus source), their own eq.-27 fit
       (results/risk_coefficients_experiments.csv), their points in Figs. 18-19 and the
       energy-balance comparison of the paper's Table 5 (results/energy_balance_comparison.csv).
-      Checked by sidecrash.study.check_experiments when the workflow is parsed.
+      Checked by sidecrash.study.experiments.check_experiments when the workflow is parsed.
     type: object
     additionalProperties: false
     default: {}
