@@ -157,7 +157,7 @@ def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, An
         error = jsonschema.exceptions.best_match(validator.iter_errors(out))
     if error is not None:
         where = ".".join(str(part) for part in error.absolute_path) or "config"
-        message = error.message
+        message = error.schema.get("x-allowed", error.message) if isinstance(error.schema, Mapping) else error.message
         if len(message) > MAX_SCHEMA_MESSAGE_CHARS:
             message = f"{excerpt(error.instance)} violates '{error.validator}' of the schema"
         raise SchemaViolation(where, error.instance, message)

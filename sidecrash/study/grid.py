@@ -129,18 +129,11 @@ def _range(name: str, spec: Mapping[str, float]) -> list[float]:
 
 
 def _base_scenario(value: Mapping[str, Any]) -> dict[str, Any]:
-    name = "study.base_scenario"
-    for column, (config_key, section, key) in AXES.items():
-        if isinstance(value.get(section), Mapping) and key in value[section]:
-            raise InputError(f"{name}.{section}.{key}", value[section][key],
-                             f"no value here: it is set by the grid axis study.{config_key}")
+    """The base scenario's data (the schema has refused the axes' keys and a disabled occupant)."""
     try:
-        scenario = Scenario.from_dict(value)
+        return Scenario.from_dict(value).to_dict()
     except InputError as exc:
-        raise InputError(f"{name}.{exc.field}", exc.value, exc.allowed) from None
-    if not scenario["occupant"]["enabled"]:
-        raise InputError(f"{name}.occupant.enabled", False, "true (the risk fit needs the dummy's injury risks)")
-    return scenario.to_dict()
+        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
 
 
 # --------------------------------------------------------------------------------------------

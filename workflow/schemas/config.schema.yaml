@@ -53,7 +53,25 @@ properties:
         description: >
           Overrides of the default scenario applied to every grid point; the keys set by the
           grid axes (striking.speed_kmh, striking.mass_kg, struck.mass_kg, impact.offset_m,
-          impact.angle_deg, road.friction) are not allowed here.
+          impact.angle_deg, road.friction) are not allowed here, and the occupant stays enabled.
+        properties:
+          striking:
+            properties:
+              speed_kmh: {not: {}, x-allowed: "no value here: it is set by the grid axis study.striking_speed_kmh"}
+              mass_kg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.striking_mass_kg"}
+          struck:
+            properties:
+              mass_kg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.struck_mass_kg"}
+          impact:
+            properties:
+              offset_m: {not: {}, x-allowed: "no value here: it is set by the grid axis study.offset_m"}
+              angle_deg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.angle_deg"}
+          road:
+            properties:
+              friction: {not: {}, x-allowed: "no value here: it is set by the grid axis study.road_friction"}
+          occupant:
+            properties:
+              enabled: {const: true, x-allowed: "true (the risk fit needs the dummy's injury risks)"}
         default: {}
       striking_speed_kmh:
         $ref: "#/$defs/range"
