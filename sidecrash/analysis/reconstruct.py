@@ -28,6 +28,7 @@ from scipy.optimize import brentq, minimize_scalar
 from scipy.special import expit, logit
 from scipy.stats import chi2, norm
 
+from .. import columns
 from ..errors import InputError
 
 __all__ = ["risk_at_energy", "energy_from_risk", "energy_from_outcomes", "REQUIRED_COLUMNS"]
@@ -114,7 +115,7 @@ def risk_at_energy(coefficients: pd.DataFrame, E_SI_kJ: Any, confidence: float =
         e = _energies(E_SI_kJ, row, extrapolate)
         eta = row.a + row.b * e
         sd = _eta_sd(row, e)
-        frames.append(pd.DataFrame({"region": row.region, "ais_level": int(row.ais_level), "E_SI_kJ": e,
+        frames.append(pd.DataFrame({"region": row.region, "ais_level": int(row.ais_level), columns.E_SI_kJ: e,
                                     "risk": expit(eta), "ci_low": expit(eta - z * sd), "ci_high": expit(eta + z * sd),
                                     "extrapolated": (e < row.E_SI_min_kJ) | (e > row.E_SI_max_kJ)}))
     return pd.concat(frames, ignore_index=True)
@@ -157,7 +158,7 @@ def energy_from_risk(coefficients: pd.DataFrame, region: str, level: int, risk: 
     r2 = np.where(ok, (-q1 + root) / (2 * q2), np.nan)
     low = np.where((r1 >= lo) & (r1 <= hi), r1, np.nan)
     high = np.where((r2 >= lo) & (r2 <= hi), r2, np.nan)
-    return pd.DataFrame({"risk": p, "E_SI_kJ": e, "E_SI_low_kJ": low, "E_SI_high_kJ": high})
+    return pd.DataFrame({"risk": p, columns.E_SI_kJ: e, "E_SI_low_kJ": low, "E_SI_high_kJ": high})
 
 
 def energy_from_outcomes(coefficients: pd.DataFrame, outcomes: Mapping[tuple[str, int], bool],
@@ -208,5 +209,5 @@ def energy_from_outcomes(coefficients: pd.DataFrame, outcomes: Mapping[tuple[str
 
     low = crossing(lo, e_hat) if e_hat > lo else float("nan")
     high = crossing(e_hat, hi) if e_hat < hi else float("nan")
-    return {"E_SI_kJ": e_hat, "E_SI_low_kJ": low, "E_SI_high_kJ": high, "log_likelihood": l_hat,
+    return {columns.E_SI_kJ: e_hat, "E_SI_low_kJ": low, "E_SI_high_kJ": high, "log_likelihood": l_hat,
             "at_range_end": float(i in (0, grid.size - 1))}

@@ -328,7 +328,7 @@ def _coefficient_frame(records: Sequence[Mapping[str, Any]], extra: Sequence[str
 
 
 #: Extra columns of the experiments' coefficient table: the fit status and, if not fitted, why.
-EXPERIMENT_FIT_COLUMNS = ("status", "reason")
+EXPERIMENT_FIT_COLUMNS = (STATUS_COLUMN, "reason")
 
 #: Values of its ``status`` column.
 FIT_FITTED, FIT_TOO_FEW, FIT_FAILED = "fitted", "too_few_tests", "failed"
@@ -390,7 +390,7 @@ def fit_coefficients_experiments(experiments: pd.DataFrame, config: Mapping[str,
                 record.update(status=FIT_FITTED, reason="")
         records.append(record)
     frame = _coefficient_frame(records, EXPERIMENT_FIT_COLUMNS)
-    return frame.astype({"status": str, "reason": str})
+    return frame.astype({STATUS_COLUMN: str, "reason": str})
 
 
 def write_fit_experiments(experiments_path: str | Path, config: Mapping[str, Any], min_tests: int,
@@ -404,8 +404,8 @@ def write_fit_experiments(experiments_path: str | Path, config: Mapping[str, Any
 def fitted_rows(coefficients: pd.DataFrame) -> pd.DataFrame:
     """The rows of a coefficient table that hold a fit (all of a study table; ``fitted`` ones of
     an experiments table)."""
-    if "status" in coefficients.columns:
-        coefficients = coefficients.loc[coefficients["status"] == FIT_FITTED]
+    if STATUS_COLUMN in coefficients.columns:
+        coefficients = coefficients.loc[coefficients[STATUS_COLUMN] == FIT_FITTED]
     return coefficients.loc[np.isfinite(coefficients["a"].to_numpy(dtype=float))
                             & np.isfinite(coefficients["b"].to_numpy(dtype=float))]
 
