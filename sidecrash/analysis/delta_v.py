@@ -125,7 +125,7 @@ def delta_v_table(simulations: pd.DataFrame, coefficients: pd.DataFrame, config:
     simulations : pandas.DataFrame
         The study table (for W_DB(E_KB*), see :func:`fit_wdb`).
     coefficients : pandas.DataFrame
-        The fitted eq.-27 coefficients (:func:`fit_coefficients`).
+        The fitted eq.-27 coefficients (:func:`sidecrash.analysis.riskfit.fit_coefficients`).
     config : Mapping
         The ``delta_v`` section (all keys of :data:`DEFAULT_DELTA_V`).
     extrapolate : bool

@@ -37,7 +37,7 @@ from scipy.special import expit
 from ..atomic import atomic_write_csv
 from ..columns import E_SI_kJ, STATUS_COLUMN, ok_rows
 from ..errors import InputError
-from ..studyconfig import check_section, section_defaults, section_schema
+from ..studyconfig import check_section, section_defaults
 
 __all__ = [
     "DEFAULT_FIT",
@@ -71,9 +71,6 @@ REGIONS = ("head", "torso")
 
 #: Defaults of the ``fit`` configuration section (the workflow schema's).
 DEFAULT_FIT: dict[str, Any] = section_defaults("fit")
-
-#: Robust covariance types offered for the GLM (the workflow schema's ``fit.cov_type``).
-COV_TYPES: tuple[str, ...] = tuple(section_schema("fit", "cov_type")["enum"])
 
 #: Fewest scenarios a logit fit accepts (two coefficients plus one degree of freedom).
 MIN_FIT_POINTS = 3
@@ -239,8 +236,7 @@ def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
         raise InputError("risk", f"range {y.min():g}..{y.max():g}", "risks in [0, 1]")
     if np.ptp(energy) == 0:
         raise InputError("E_SI_kJ", float(energy[0]), "at least two distinct energies")
-    if cov_type not in COV_TYPES:
-        raise InputError("cov_type", cov_type, "one of: " + ", ".join(COV_TYPES))
+    check_section(cov_type, "fit", "cov_type")
     design = pd.DataFrame({COEFFICIENTS[0]: np.ones_like(energy), COEFFICIENTS[1]: energy})
     model = sm.GLM(y, design, family=sm.families.Binomial())
     with warnings.catch_warnings():
