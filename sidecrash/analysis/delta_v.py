@@ -26,6 +26,7 @@ from ..atomic import atomic_write_csv
 from ..columns import E_KB0_kJ, E_KB_END_kJ, E_KB_STAR_kJ, E_SI_kJ, W_DB_kJ
 from ..energy import translational_energy_kJ
 from ..errors import InputError
+from ..study.grid import STRUCK_MASS_COLUMN
 from ..studyconfig import check_section, section_defaults, section_schema
 from .riskfit import predict, read_coefficients, risk_column, study_rows
 
@@ -37,9 +38,6 @@ DEFAULT_DELTA_V: dict[str, Any] = section_defaults("delta_v")
 
 #: Highest degree of the W_DB(E_KB*) polynomial (the workflow schema's ``delta_v.fit_degree``).
 MAX_FIT_DEGREE: int = section_schema("delta_v", "fit_degree")["maximum"]
-
-#: Struck-car mass of a study row [kg].
-STRUCK_MASS_COLUMN = "struck_mass_kg"
 
 
 @dataclass(frozen=True)

@@ -17,15 +17,13 @@ import pandas as pd
 from ..atomic import atomic_write_csv
 from ..columns import (E_KB0_kJ, E_KB_END_kJ, E_KB_STAR_kJ, E_SI_kJ, ERROR_COLUMN, NOTES_COLUMN, W_DA_kJ, W_DAB_kJ,
                        W_DB_kJ, is_ok, ok_rows)
+from ..study.grid import STRUCK_MASS_COLUMN
 from ..studyconfig import check_section, section_defaults
 
 __all__ = ["ENERGY_BALANCE_COLUMNS", "ENERGY_BALANCE_METHOD", "DEFAULT_MASS_CLASS_TOLERANCE_kg",
            "energy_balance_comparison", "write_energy_balance_comparison"]
 
 log = logging.getLogger(__name__)
-
-#: Struck-car mass of a test and of the study [kg].
-STRUCK_MASS_COLUMN = "struck_mass_kg"
 
 #: Default largest difference between a test's struck mass and its class [kg] (the workflow
 #: schema's ``experiments.mass_class_tolerance_kg``).

@@ -58,6 +58,7 @@ __all__ = [
     "AXES",
     "AXIS_COLUMNS",
     "ENERGY_COLUMN",
+    "STRUCK_MASS_COLUMN",
     "INPUT_COLUMNS",
     "scenario_id",
     "canonical_json",
@@ -71,11 +72,14 @@ __all__ = [
 #: Defaults of the ``study`` configuration section (the workflow schema's).
 DEFAULT_STUDY: dict[str, Any] = section_defaults("study")
 
+#: Column of the struck car's mass [kg] (a grid axis; the fits and tables group by it).
+STRUCK_MASS_COLUMN = "struck_mass_kg"
+
 #: Grid axes: result column -> (config key, scenario section, scenario key).
 AXES: dict[str, tuple[str, str, str]] = {
     "striking_speed_kmh": ("striking_speed_kmh", "striking", "speed_kmh"),
     "striking_mass_kg": ("striking_mass_kg", "striking", "mass_kg"),
-    "struck_mass_kg": ("struck_mass_kg", "struck", "mass_kg"),
+    STRUCK_MASS_COLUMN: ("struck_mass_kg", "struck", "mass_kg"),
     "offset_m": ("offset_m", "impact", "offset_m"),
     "angle_deg": ("angle_deg", "impact", "angle_deg"),
     "road_friction": ("road_friction", "road", "friction"),
@@ -210,7 +214,7 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
     chunk_size = config["chunk_size"]
 
     axis_values = {
-        "striking_speed_kmh": speeds, "striking_mass_kg": masses, "struck_mass_kg": struck,
+        "striking_speed_kmh": speeds, "striking_mass_kg": masses, STRUCK_MASS_COLUMN: struck,
         "offset_m": offsets, "angle_deg": angles, "road_friction": frictions,
     }
     axis_values = {column: sorted(set(values)) for column, values in axis_values.items()}
