@@ -30,6 +30,7 @@ from scipy.stats import chi2, norm
 
 from .. import columns
 from ..errors import InputError
+from .riskfit import curve_row
 
 __all__ = ["risk_at_energy", "energy_from_risk", "energy_from_outcomes", "REQUIRED_COLUMNS"]
 
@@ -55,12 +56,7 @@ def _check_table(coefficients: pd.DataFrame) -> pd.DataFrame:
 
 
 def _row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:
-    table = _check_table(coefficients)
-    match = table[(table.region == region) & (table.ais_level == int(level))]
-    if len(match) != 1:
-        valid = ", ".join(f"{r} AIS{int(lv)}" for r, lv in zip(table.region, table.ais_level))
-        raise InputError("region/level", f"{region} AIS{level}", "one of the fitted curves: " + valid)
-    return match.iloc[0]
+    return curve_row(_check_table(coefficients), region, level)
 
 
 def _z(confidence: float) -> float:

@@ -52,6 +52,7 @@ __all__ = [
     "fit_coefficients",
     "write_coefficients",
     "read_coefficients",
+    "curve_row",
     "predict",
     "write_fit",
     "check_config",
@@ -425,6 +426,21 @@ def read_coefficients(path: str | Path) -> pd.DataFrame:
     return frame
 
 
+def curve_row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:
+    """The row of one fitted curve (region, AIS level) of a coefficient table.
+
+    Raises
+    ------
+    InputError
+        No row for (region, level), or more than one (the message lists the fitted curves).
+    """
+    match = coefficients.loc[(coefficients["region"] == region) & (coefficients["ais_level"] == int(level))]
+    if len(match) != 1:
+        valid = ", ".join(f"{r} AIS{int(lv)}" for r, lv in zip(coefficients["region"], coefficients["ais_level"]))
+        raise InputError("region/level", f"{region} AIS{level}", "one of the fitted curves: " + (valid or "none"))
+    return match.iloc[0]
+
+
 def predict(coefficients: pd.DataFrame, region: str, level: int, E_SI_kJ: Any) -> Any:
     """Risk of eq. 27 from a fitted coefficient table.
 
@@ -449,11 +465,7 @@ def predict(coefficients: pd.DataFrame, region: str, level: int, E_SI_kJ: Any) -
     InputError
         No row for (region, level), or more than one.
     """
-    match = coefficients.loc[(coefficients["region"] == region) & (coefficients["ais_level"] == int(level))]
-    if len(match) != 1:
-        available = ", ".join(f"{r} AIS{l}" for r, l in zip(coefficients["region"], coefficients["ais_level"]))
-        raise InputError("region, level", (region, level), "a fitted pair: " + (available or "none"))
-    row = match.iloc[0]
+    row = curve_row(coefficients, region, level)
     value = logit_risk(row["a"], row["b"], E_SI_kJ)
     return float(value) if np.ndim(value) == 0 else value
 
