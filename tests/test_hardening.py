@@ -454,7 +454,7 @@ def test_case_10_explicit_empty_mapping_is_the_default(tmp_path):
 def test_case_11_intermediates_are_targets_of_rule_all():
     text = (ROOT / "workflow" / "rules" / "common.smk").read_text(encoding="utf-8")
     body = text[text.index("def all_outputs():"):]
-    for target in ('result("grid.json")', "*chunk_summaries()", "*chunk_checksums()",
+    for target in ("rules.grid.output.grid", "*chunk_summaries()", "*chunk_checksums()",
                    "rules.simulate_example.output.timeseries", "rules.simulate_example.output.summary"):
         assert target in body
 
