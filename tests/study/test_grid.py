@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from sidecrash import literature, paths, plotting
+from sidecrash import literature, paths, plotting, studyconfig
 from sidecrash.analysis import delta_v, riskfit
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
@@ -199,3 +199,20 @@ def test_schema_rejects_unknown_keys():
     assert not validator.is_valid({"study": {"chunk_sz": 3}})
     assert not validator.is_valid({"bogus": 1})
     assert not validator.is_valid({"fit": {"cov_type": "HC9"}})
+
+
+@pytest.mark.parametrize("value, section, key, field, allowed", [
+    ({**DEFAULT_STUDY, "offset_m": [0.0, "x"]}, "study", None, "study.offset_m[1]", "a finite number"),
+    ({**DEFAULT_STUDY, "striking_speed_kmh": {"min": 30.0}}, "study", None, "study.striking_speed_kmh",
+     "a mapping with exactly the keys: min, max, step"),
+    ({k: v for k, v in DEFAULT_STUDY.items() if k != "timeseries"}, "study", None, "study.timeseries",
+     "a value (the key is required)"),
+    ({**riskfit.DEFAULT_FIT, "head_ais_levels": [2, 5]}, "fit", None, "fit.head_ais_levels",
+     "a list of values, each one of: 2, 3, 4"),
+    (2, "experiments", "min_tests_fit", "experiments.min_tests_fit", "a whole number >= 3"),
+])
+def test_check_section_names_the_key_in_the_house_wording(value, section, key, field, allowed):
+    with pytest.raises(InputError) as info:
+        studyconfig.check_section(value, section, key)
+    assert (info.value.field, info.value.allowed) == (field, allowed)
+    studyconfig.check_section(studyconfig.section_defaults(section), section)  # the defaults pass
