@@ -2,10 +2,11 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sidecrash study configuration
 description: >
   Configuration of the sidecrash study workflow (config/config.yaml, config/ci.yaml). Every
-  object rejects unknown keys; missing keys take the defaults given here, which are the same
-  as sidecrash.study.DEFAULT_STUDY, sidecrash.riskfit.DEFAULT_FIT,
-  sidecrash.riskfit.DEFAULT_DELTA_V, sidecrash.study.DEFAULT_EXPERIMENTS and
-  sidecrash.plotting.DEFAULT_PLOTS. Scenario overrides (study.base_scenario,
+  object rejects unknown keys; missing keys take the defaults given here, the only place they
+  are stated (sidecrash.study.grid.DEFAULT_STUDY, sidecrash.analysis.riskfit.DEFAULT_FIT and
+  sidecrash.analysis.delta_v.DEFAULT_DELTA_V are read from here; sidecrash.studyconfig.check_section
+  validates a section given from Python with its node here). sidecrash.study.experiments.DEFAULT_EXPERIMENTS
+  and sidecrash.plotting.DEFAULT_PLOTS repeat theirs. Scenario overrides (study.base_scenario,
   example.scenario) are checked key by key by sidecrash.Scenario when the workflow is parsed.
 type: object
 additionalProperties: false
@@ -52,7 +53,25 @@ properties:
         description: >
           Overrides of the default scenario applied to every grid point; the keys set by the
           grid axes (striking.speed_kmh, striking.mass_kg, struck.mass_kg, impact.offset_m,
-          impact.angle_deg, road.friction) are not allowed here.
+          impact.angle_deg, road.friction) are not allowed here, and the occupant stays enabled.
+        properties:
+          striking:
+            properties:
+              speed_kmh: {not: {}, x-allowed: "no value here: it is set by the grid axis study.striking_speed_kmh"}
+              mass_kg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.striking_mass_kg"}
+          struck:
+            properties:
+              mass_kg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.struck_mass_kg"}
+          impact:
+            properties:
+              offset_m: {not: {}, x-allowed: "no value here: it is set by the grid axis study.offset_m"}
+              angle_deg: {not: {}, x-allowed: "no value here: it is set by the grid axis study.angle_deg"}
+          road:
+            properties:
+              friction: {not: {}, x-allowed: "no value here: it is set by the grid axis study.road_friction"}
+          occupant:
+            properties:
+              enabled: {const: true, x-allowed: "true (the risk fit needs the dummy's injury risks)"}
         default: {}
       striking_speed_kmh:
         $ref: "#/$defs/range"
@@ -200,7 +219,7 @@ properties:
       the simulation summary's column names plus source), their own eq.-27 fit
       (results/risk_coefficients_experiments.csv), their points in Figs. 18-19 and the
       energy-balance comparison of the paper's Table 5 (results/energy_balance_comparison.csv).
-      Checked by sidecrash.study.check_experiments when the workflow is parsed.
+      Checked by sidecrash.study.experiments.check_experiments when the workflow is parsed.
     type: object
     additionalProperties: false
     default: {}

@@ -1,0 +1,285 @@
+"""The study grid of the paper's section 2.4: every collision of the study, with a stable id.
+
+The grid crosses the striking car's speed [km/h] and mass [kg] (ranges with steps), a list of
+struck-car masses [kg] and optional lists of impact offset [m], impact angle [deg] and road
+friction [-]. A point is kept when the striking car's kinetic energy
+``E_imp = 0.5 m_A v_A^2`` [kJ] lies within the configured bounds (the paper: 30-350 kJ; see
+docs/calibration.md, "The two readings of the grid": the bounds filter the speed x mass grid, and
+which car's mass varies is a configuration choice - here the striking car's range and the
+struck car's list).
+
+Every kept point is a full :class:`~sidecrash.scenario.Scenario`; its id is a short hash of the
+scenario's canonical JSON, so it does not depend on the grid it belongs to, on the chunking, or
+on the run. The points are sorted by their axis values and cut into chunks of ``chunk_size``
+(one job each: :mod:`sidecrash.study.runner`; joined again by :mod:`sidecrash.study.gather`).
+
+Configuration: the ``study`` section of the workflow's config, whose keys, ranges and defaults
+(:data:`DEFAULT_STUDY`) are stated once, in ``workflow/schemas/config.schema.yaml``:
+
+``base_scenario``
+    Nested overrides of :data:`sidecrash.scenario.DEFAULT_SCENARIO` applied to every point
+    (not the keys set by the axes).
+``striking_speed_kmh``, ``striking_mass_kg``
+    ``{min, max, step}`` ranges [km/h], [kg].
+``struck_mass_kg``
+    List of struck-car masses [kg]; ``null`` stands for the parameter set's value.
+``impact_energy_kJ``
+    ``{min, max}`` bounds of ``0.5 m_A v_A^2`` [kJ], inclusive.
+``offset_m``, ``angle_deg``, ``road_friction``
+    Lists of values of ``impact.offset_m`` [m], ``impact.angle_deg`` [deg], ``road.friction`` [-].
+``chunk_size``
+    Scenarios per chunk (one Snakemake job each).
+``timeseries``
+    Keep the per-scenario time histories (a partitioned Parquet dataset).
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..atomic import atomic_write_json
+from ..columns import CHUNK_COLUMN, ID_COLUMN, IMPACT_ENERGY_kJ, SCENARIO_COLUMN
+from ..energy import translational_energy_kJ
+from ..errors import InputError
+from ..params import load_parameter_set
+from ..scenario import Scenario
+from ..studyconfig import check_section, section_defaults
+
+__all__ = [
+    "DEFAULT_STUDY",
+    "AXES",
+    "AXIS_COLUMNS",
+    "ENERGY_COLUMN",
+    "STRUCK_MASS_COLUMN",
+    "INPUT_COLUMNS",
+    "scenario_id",
+    "canonical_json",
+    "build_grid",
+    "n_chunks",
+    "chunk_label",
+    "write_grid",
+    "read_grid",
+]
+
+#: Defaults of the ``study`` configuration section (the workflow schema's).
+DEFAULT_STUDY: dict[str, Any] = section_defaults("study")
+
+#: Column of the struck car's mass [kg] (a grid axis; the fits and tables group by it).
+STRUCK_MASS_COLUMN = "struck_mass_kg"
+
+#: Grid axes: result column -> (config key, scenario section, scenario key).
+AXES: dict[str, tuple[str, str, str]] = {
+    "striking_speed_kmh": ("striking_speed_kmh", "striking", "speed_kmh"),
+    "striking_mass_kg": ("striking_mass_kg", "striking", "mass_kg"),
+    STRUCK_MASS_COLUMN: ("struck_mass_kg", "struck", "mass_kg"),
+    "offset_m": ("offset_m", "impact", "offset_m"),
+    "angle_deg": ("angle_deg", "impact", "angle_deg"),
+    "road_friction": ("road_friction", "road", "friction"),
+}
+
+#: Axis columns in sort order (the grid is sorted by these, first column slowest).
+AXIS_COLUMNS: tuple[str, ...] = tuple(AXES)
+
+#: Column of the striking car's kinetic energy [kJ] (the grid's energy axis).
+ENERGY_COLUMN = IMPACT_ENERGY_kJ
+
+#: Input columns of the grid and of every result row, in order.
+INPUT_COLUMNS: tuple[str, ...] = (ID_COLUMN, CHUNK_COLUMN, *AXIS_COLUMNS, ENERGY_COLUMN)
+
+#: Hex digits of the SHA-256 of the canonical JSON kept as the scenario id (48 bits).
+ID_HEX_DIGITS = 12
+
+#: Decimals kept of a range value ``min + i step`` (removes float noise that would change ids).
+GRID_DECIMALS = 9
+
+#: Slack (in steps) so that ``max`` is included when ``(max - min) / step`` is integral up to
+#: rounding [-].
+STEP_SLACK = 1.0e-9
+
+#: Digits of the zero-padded chunk label in file names (``chunk=0003``).
+CHUNK_DIGITS = 4
+
+#: Version of the grid file layout.
+GRID_FILE_VERSION = 1
+
+#: Largest number of values on one axis and of points in the whole grid [-]: a guard against
+#: a step typed in the wrong unit (each point is a simulation of about a second).
+MAX_GRID_POINTS = 100_000
+
+
+# --------------------------------------------------------------------------------------------
+# Configuration: the schema checks each key; here only what it cannot (across keys, sizes)
+# --------------------------------------------------------------------------------------------
+
+
+def _range(name: str, spec: Mapping[str, float]) -> list[float]:
+    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
+    lo, hi, step = float(spec["min"]), float(spec["max"]), float(spec["step"])
+    if hi < lo:
+        raise InputError(f"{name}.max", spec["max"], f"a number >= {name}.min = {lo:g}")
+    count = int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
+    if count > MAX_GRID_POINTS:
+        raise InputError(f"{name}.step", spec["step"],
+                         f"a step giving at most {MAX_GRID_POINTS} values from {lo:g} to {hi:g} (this gives {count})")
+    return [round(lo + i * step, GRID_DECIMALS) for i in range(count)]
+
+
+def _base_scenario(value: Mapping[str, Any]) -> dict[str, Any]:
+    """The base scenario's data (the schema has refused the axes' keys and a disabled occupant)."""
+    try:
+        return Scenario.from_dict(value).to_dict()
+    except InputError as exc:
+        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
+
+
+# --------------------------------------------------------------------------------------------
+# Grid
+# --------------------------------------------------------------------------------------------
+
+
+def canonical_json(data: Mapping[str, Any]) -> str:
+    """Canonical JSON of a scenario mapping: sorted keys, no spaces, shortest float repr."""
+    return json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=False, default=str)
+
+
+def scenario_id(scenario: Scenario | Mapping[str, Any]) -> str:
+    """Stable id of a scenario: the first hex digits of the SHA-256 of its canonical JSON.
+
+    Parameters
+    ----------
+    scenario : Scenario or mapping
+        A scenario or its (complete) data.
+
+    Returns
+    -------
+    str
+        :data:`ID_HEX_DIGITS` lowercase hex digits.
+    """
+    data = scenario.to_dict() if isinstance(scenario, Scenario) else scenario
+    return _hash(canonical_json(data))
+
+
+def _hash(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:ID_HEX_DIGITS]
+
+
+def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
+    """Build the study grid: every kept point as a scenario with a stable id and a chunk.
+
+    Parameters
+    ----------
+    config : Mapping
+        The ``study`` configuration section with every key of :data:`DEFAULT_STUDY`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per kept point, sorted by :data:`AXIS_COLUMNS`: :data:`INPUT_COLUMNS`
+        (speed [km/h], masses [kg], offset [m], angle [deg], friction [-], impact energy [kJ])
+        and ``scenario_json``.
+
+    Raises
+    ------
+    InputError
+        A missing, unknown or bad key (named in the message, as the workflow schema says),
+        a range whose max is below its min, too many grid points, or bounds that keep no point.
+    """
+    check_section(config, "study")
+    base = _base_scenario(config["base_scenario"])
+    speeds = _range("study.striking_speed_kmh", config["striking_speed_kmh"])
+    masses = _range("study.striking_mass_kg", config["striking_mass_kg"])
+    try:
+        params = load_parameter_set(base["params"])
+    except InputError as exc:
+        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
+    default_struck = float(params["vehicles"]["struck"]["mass_kg"])
+    struck = [default_struck if m is None else float(m) for m in config["struck_mass_kg"]]
+    offsets, angles, frictions = ([float(v) for v in config[key]] for key in ("offset_m", "angle_deg", "road_friction"))
+    total = len(speeds) * len(masses) * len(struck) * len(offsets) * len(angles) * len(frictions)
+    if total > MAX_GRID_POINTS:
+        raise InputError("study", f"{total} grid points before the energy filter",
+                         f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)")
+    bounds = config["impact_energy_kJ"]
+    e_min, e_max = float(bounds["min"]), float(bounds["max"])
+    if e_max < e_min:
+        raise InputError("study.impact_energy_kJ.max", bounds["max"], f"a number >= study.impact_energy_kJ.min = {e_min:g}")
+    chunk_size = config["chunk_size"]
+
+    axis_values = {
+        "striking_speed_kmh": speeds, "striking_mass_kg": masses, STRUCK_MASS_COLUMN: struck,
+        "offset_m": offsets, "angle_deg": angles, "road_friction": frictions,
+    }
+    axis_values = {column: sorted(set(values)) for column, values in axis_values.items()}
+    grid = pd.MultiIndex.from_product([axis_values[c] for c in AXIS_COLUMNS], names=list(AXIS_COLUMNS)).to_frame(index=False)
+    energy = translational_energy_kJ(grid["striking_mass_kg"].to_numpy(), grid["striking_speed_kmh"].to_numpy())
+    keep = (energy >= e_min) & (energy <= e_max)
+    if not keep.any():
+        raise InputError("study.impact_energy_kJ", dict(bounds),
+                         f"bounds that keep at least one point (the grid spans {energy.min():.4g}-{energy.max():.4g} kJ)")
+    grid = grid.loc[keep].reset_index(drop=True)
+    grid[ENERGY_COLUMN] = energy[keep]
+
+    ids, texts = [], []
+    for row in grid.itertuples(index=False):
+        data = copy.deepcopy(base)
+        for column, (_, section, key) in AXES.items():
+            data[section][key] = float(getattr(row, column))
+        try:
+            scenario = Scenario.from_dict(data)
+        except InputError as exc:
+            raise InputError(f"study (grid point {dict(row._asdict())}): {exc.field}", exc.value, exc.allowed) from None
+        text = canonical_json(scenario.to_dict())
+        texts.append(text)
+        ids.append(_hash(text))
+    if len(set(ids)) != len(ids):  # pragma: no cover - 48-bit collision
+        raise InputError("study", "grid", "grid points with distinct scenario ids (hash collision)")
+    grid[ID_COLUMN] = ids
+    grid[CHUNK_COLUMN] = np.arange(len(grid)) // chunk_size
+    grid[SCENARIO_COLUMN] = texts
+    return grid[[*INPUT_COLUMNS, SCENARIO_COLUMN]]
+
+
+def n_chunks(grid: pd.DataFrame) -> int:
+    """Number of chunks of a grid from :func:`build_grid` [-]."""
+    return int(grid[CHUNK_COLUMN].max()) + 1
+
+
+def chunk_label(chunk: int) -> str:
+    """Zero-padded label of a chunk index for file names (``3 -> "0003"``)."""
+    return f"{int(chunk):0{CHUNK_DIGITS}d}"
+
+
+def write_grid(grid: pd.DataFrame, path: str | Path) -> Path:
+    """Write a grid to JSON atomically (byte-stable for equal grids).
+
+    Parameters
+    ----------
+    grid : pandas.DataFrame
+        From :func:`build_grid`.
+    path : str or Path
+        Destination ``.json`` file.
+    """
+    records = grid.to_dict(orient="records")
+    data = {"version": GRID_FILE_VERSION, "n_chunks": n_chunks(grid), "columns": list(grid.columns), "scenarios": records}
+    return atomic_write_json(path, data)
+
+
+def read_grid(path: str | Path) -> pd.DataFrame:
+    """Read a grid written by :func:`write_grid`."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as exc:
+        raise InputError(str(path), None, f"a readable grid file written by sidecrash.study.grid.write_grid ({exc})") from None
+    if not isinstance(data, Mapping) or data.get("version") != GRID_FILE_VERSION or not {"scenarios", "columns"} <= set(data):
+        raise InputError(str(path), None, f"a grid file of version {GRID_FILE_VERSION}")
+    return pd.DataFrame.from_records(data["scenarios"], columns=data["columns"])
+
