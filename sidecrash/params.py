@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import copy
 import fnmatch
-import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from .yamlio import read_yaml_file
-
+from . import schema
 from .errors import InputError
+from .yamlio import read_yaml_file
 
 __all__ = [
     "PARAMS_DIR",
@@ -49,8 +48,7 @@ def _read_yaml(path: Path, field: str) -> dict[str, Any]:
         key = None  # unreadable: read_yaml_file names the problem
     if key is None or key not in _CACHE:
         data = read_yaml_file(path, field)
-        if not isinstance(data, dict):
-            raise InputError(field, str(path), "a YAML mapping at the top level")
+        schema.validate(data, "params", f"{path.name}:")
         if key is None:
             return data
         if len(_CACHE) >= _CACHE_SIZE:
@@ -76,7 +74,9 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
     Raises
     ------
     InputError
-        Unknown name (the message lists the valid names) or unreadable file.
+        Unknown name (the message lists the valid names), unreadable file or a file that does
+        not follow the parameter-set schema (``sidecrash/data/schemas/params.schema.yaml``,
+        named ``<file>: <dotted key>``).
     """
     if isinstance(name_or_path, Mapping):
         return copy.deepcopy(dict(name_or_path))
@@ -104,8 +104,6 @@ def _with_base(data: dict[str, Any]) -> dict[str, Any]:
     ``vehicles.*.mass_kg`` is narrowed to the car whose value is kept).
     """
     base_name = data["base"]
-    if not isinstance(base_name, str) or not base_name:
-        raise InputError("base", base_name, "the name or file of the parameter set this one derives from")
     base = load_parameter_set(base_name)
     out = copy.deepcopy(base)
     overridden: list[str] = []
@@ -113,11 +111,7 @@ def _with_base(data: dict[str, Any]) -> dict[str, Any]:
         if key in ("base", "provenance"):
             continue
         if key == "vehicles":
-            if not isinstance(value, Mapping) or not set(value) <= {"striking", "struck"}:
-                raise InputError("vehicles", value, "a mapping with the cars it changes: striking and/or struck")
             for car, spec in value.items():
-                if not isinstance(spec, Mapping):
-                    raise InputError(f"vehicles.{car}", spec, "a mapping of the keys this set replaces")
                 for k, v in spec.items():
                     out["vehicles"][car][k] = copy.deepcopy(v)
                     overridden.append(f"vehicles.{car}.{k}")
@@ -137,10 +131,7 @@ def _with_base(data: dict[str, Any]) -> dict[str, Any]:
             for car in ("striking", "struck"):
                 if f"vehicles.{car}.{parts[2]}" not in overridden:
                     provenance[".".join(["vehicles", car, *parts[2:]])] = text
-    own = data.get("provenance", {})
-    if not isinstance(own, Mapping):
-        raise InputError("provenance", own, "a mapping of dotted paths to sources")
-    provenance.update(own)
+    provenance.update(data.get("provenance", {}))
     out["provenance"] = provenance
     out["base"] = base_name
     return out
@@ -201,7 +192,8 @@ def set_by_path(data: dict[str, Any], path: str, value: Any) -> None:
 
 def require_number(mapping: Mapping[str, Any], key: str, field: str, *, minimum: float | None = None,
                    exclusive: bool = True, default: float | None = None) -> float:
-    """Fetch ``mapping[key]`` as a finite float, checking a lower bound.
+    """Fetch ``mapping[key]`` as a finite float (:func:`sidecrash.schema.finite_number`),
+    checking a lower bound.
 
     Raises :class:`InputError` naming ``field.key`` when it is missing, not a number or out of
     range.
@@ -211,12 +203,7 @@ def require_number(mapping: Mapping[str, Any], key: str, field: str, *, minimum:
         if default is not None:
             return float(default)
         raise InputError(name, None, "a number (missing)")
-    value = mapping[key]
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(name, value, "a finite number")
-    if minimum is not None:
-        if exclusive and not value > minimum:
-            raise InputError(name, value, f"a number > {minimum:g}")
-        if not exclusive and not value >= minimum:
-            raise InputError(name, value, f"a number >= {minimum:g}")
-    return float(value)
+    value = schema.finite_number(name, mapping[key])
+    if minimum is not None and not (value > minimum if exclusive else value >= minimum):
+        raise InputError(name, value, f"a number {'>' if exclusive else '>='} {minimum:g}")
+    return value

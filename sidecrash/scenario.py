@@ -10,6 +10,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from . import schema
 from .errors import InputError, excerpt
 from .limits import check_scenario_numbers
 from .yamlio import read_yaml_file
@@ -17,77 +18,25 @@ from .yamlio import read_yaml_file
 __all__ = ["Scenario", "DEFAULT_SCENARIO"]
 
 #: The default scenario: the paper's example collision (1532 kg at 48 km/h into the standing
-#: struck car, centre of the striking front on the middle of the struck car's left side).
-DEFAULT_SCENARIO: dict[str, Any] = {
-    "params": "sedan-2001",          # parameter set: bundled name or YAML file
-    "striking": {
-        "speed_kmh": 48.0,           # speed of car A along its heading [km/h]
-        "mass_kg": None,             # None: the parameter set's value [kg]
-        "yaw_inertia_kg_m2": None,   # None: the parameter set's value, scaled with mass_kg [kg m^2]
-        "wheels": "rolling",         # rolling (free) or locked
-        "crab_angle_deg": 0.0,       # direction of travel from the heading, toward B's rear (FMVSS 214 barrier: 27) [deg]
-    },
-    "struck": {
-        "speed_kmh": 0.0,            # speed of car B along its heading [km/h]
-        "mass_kg": None,
-        "yaw_inertia_kg_m2": None,
-        "wheels": "rolling",
-    },
-    "impact": {
-        "side": "left",              # struck side of car B: left or right
-        "offset_m": 0.0,             # impact point along car B from the middle of its side, + forward [m]
-        "angle_deg": 90.0,           # angle between the cars' headings, 90 = perpendicular [deg]
-        "initial_gap_m": 0.0,        # clearance between the bodies at t = 0 (>= 0) [m]
-    },
-    "road": {
-        "tyres": True,               # tyre forces on (True) or off (False)
-        "friction": 0.9,             # peak tyre-road friction coefficient, dry asphalt-concrete [-]
-        "fictitious_speed_m_s": 0.1, # TMeasy v_N keeping slip finite at standstill [m/s]
-    },
-    "contact": {
-        "friction": 0.2,             # inter-body friction mu_rs (eq. 9; the paper: 0.2) [-]
-        "friction_speed_m_s": 0.1,   # regularisation speed of the friction direction [m/s]
-        "damping_N_s_per_m2": 0.0,   # velocity term of eq. 7 per contact width (paper: 0) [N s/m^2]
-    },
-    "solver": {
-        "time_step_s": 5.0e-4,       # fixed RK4 step [s]
-        "t_max_s": 0.15,             # end of the simulation [s]
-        "t_limit_s": 0.6,            # cars still in contact at t_max_s: go on until they separate, at most to this time [s]
-        "backend": "compiled",       # compiled (numba kernel, sidecrash.kernel) or reference (readable path); same results
-    },
-    "occupant": {
-        "enabled": True,             # run the dummy model
-        "position": "near",          # near: dummy on the struck side (driver in a driver-side hit); far
-        "risk_curves": None,         # None: bundled ES-2re curves; or a YAML file of curves
-    },
-}
+#: struck car, centre of the striking front on the middle of the struck car's left side). Its
+#: sections, keys (in this order), words and values are the defaults of the scenario schema
+#: (``sidecrash/data/schemas/scenario.schema.yaml``, each key described with its unit there).
+DEFAULT_SCENARIO: dict[str, Any] = schema.defaults("scenario")
 
 #: Shortest simulated time with the occupant model on [s] (the paper evaluates loads to 0.1 s).
 OCCUPANT_MIN_END_s = 0.1
 
-_CHOICES = {
-    ("striking", "wheels"): ("rolling", "locked"),
-    ("struck", "wheels"): ("rolling", "locked"),
-    ("impact", "side"): ("left", "right"),
-    ("occupant", "position"): ("near", "far"),
-    ("solver", "backend"): ("compiled", "reference"),
-}
-
 _OPTIONAL_NUMBERS = {("striking", "mass_kg"), ("struck", "mass_kg"),
                      ("striking", "yaw_inertia_kg_m2"), ("struck", "yaw_inertia_kg_m2")}
-_BOOLEANS = {("road", "tyres"), ("occupant", "enabled")}
 
 
-def _merge(base: dict[str, Any], update: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+def _merge(base: dict[str, Any], update: Mapping[str, Any]) -> dict[str, Any]:
+    """``base`` with the sections and keys of ``update`` (unknown ones kept: the schema names
+    them)."""
     out = copy.deepcopy(base)
     for key, value in update.items():
-        name = f"{prefix}.{key}" if prefix else str(key)
-        if key not in out:
-            raise InputError(name, value, "one of the keys: " + ", ".join(sorted(out)))
-        if isinstance(out[key], dict):
-            if not isinstance(value, Mapping):
-                raise InputError(name, value, "a mapping with keys: " + ", ".join(sorted(out[key])))
-            out[key] = _merge(out[key], value, name)
+        if isinstance(out.get(key), dict) and isinstance(value, Mapping):
+            out[key] = _merge(out[key], value)
         else:
             out[key] = value
     return out
@@ -196,17 +145,10 @@ class Scenario:
     # -- validation ---------------------------------------------------------------------
     def _validate(self) -> None:
         d = self.data
+        schema.validate(d, "scenario", "")
         params = d["params"]
         if not isinstance(params, (str, Path, Mapping)):
             raise InputError("params", params, "a parameter-set name, a YAML path or a mapping")
-        for (section, key), allowed in _CHOICES.items():
-            value = d[section][key]
-            if value not in allowed:
-                raise InputError(f"{section}.{key}", value, "one of: " + ", ".join(allowed))
-        for section, key in _BOOLEANS:
-            value = d[section][key]
-            if not isinstance(value, bool):
-                raise InputError(f"{section}.{key}", value, "true or false")
         check_scenario_numbers(d, _OPTIONAL_NUMBERS)
         if d["occupant"]["enabled"] and d["solver"]["t_max_s"] < OCCUPANT_MIN_END_s:
             raise InputError("solver.t_max_s", d["solver"]["t_max_s"],

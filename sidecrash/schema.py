@@ -22,12 +22,15 @@ import functools
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
+
+import numpy as np
 
 from .errors import InputError, excerpt
 
-__all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "with_defaults", "defaults", "require_keys",
-           "finite_number"]
+__all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
+           "dotted_path",
+           "with_defaults", "defaults", "require_keys", "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
 SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
@@ -177,31 +180,28 @@ def _first_error(validator: Any, instance: Any) -> Any:
     return jsonschema.exceptions.best_match(validator.iter_errors(instance))
 
 
-def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) -> None:
-    """Check ``instance`` against ``schema``; the first violation is one :class:`InputError`.
+class Violation(NamedTuple):
+    """The first violation of a schema: where (keys and list indices from the document's top),
+    the offending value and what is allowed, in the project's wording."""
 
-    Parameters
-    ----------
-    instance : Any
-        The document as read (a mapping, a list, ...).
-    schema : str, path or mapping
-        A bundled schema's name, a schema file or the schema itself.
-    where : str
-        What the document is (``"params sedan-2001"``, ``"uncertainty.inputs"``): the field of
-        the message is ``where.dotted.path`` of the offending value.
+    path: tuple[str | int, ...]
+    value: Any
+    allowed: str
 
-    Raises
-    ------
-    InputError
-        ``where.key.sub: got <value>; allowed: <what the schema allows>``. A missing required
-        key is named by itself (``where.key``, value ``None``), an unknown one likewise.
+
+def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violation | None:
+    """The first violation of ``schema`` by ``instance`` (None when it is valid).
+
+    For a loader that names the offending value its own way (a file and line, a list entry by
+    its name); :func:`validate` is the usual caller. A missing required key is named by itself
+    (value ``None``), an unknown one likewise.
     """
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
     error = _first_error(_validator_class()(schema), instance)
     if error is None:
-        return
-    path = [str(part) for part in error.absolute_path]
+        return None
+    path: list[str | int] = list(error.absolute_path)
     value = error.instance
     if error.validator == "required":
         missing = [k for k in error.validator_value if not (isinstance(value, Mapping) and k in value)]
@@ -213,8 +213,61 @@ def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) 
         if unknown:
             path.append(str(unknown[0]))
             value = error.instance[unknown[0]]
-    field = ".".join([where, *path]) if where else ".".join(path) or "document"
-    raise InputError(field, value, _allowed(error))
+    return Violation(tuple(path), value, _allowed(error))
+
+
+def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) -> None:
+    """Check ``instance`` against ``schema``; the first violation is one :class:`InputError`.
+
+    Parameters
+    ----------
+    instance : Any
+        The document as read (a mapping, a list, ...).
+    schema : str, path or mapping
+        A bundled schema's name, a schema file or the schema itself.
+    where : str
+        What the document is (``"params sedan-2001"``, ``"uncertainty.inputs"``): the field of
+        the message is ``where.dotted.path`` of the offending value (list indices in brackets,
+        ``where.points[0].label``). A ``where`` ending in a
+        colon names a file: the field is then ``where path`` (``bad.yaml: lateral.sM``).
+
+    Raises
+    ------
+    InputError
+        ``where.key.sub: got <value>; allowed: <what the schema allows>``. A missing required
+        key is named by itself (``where.key``, value ``None``), an unknown one likewise.
+    """
+    found = violation(instance, schema)
+    if found is None:
+        return
+    dotted = dotted_path(found.path)
+    if where.endswith(":"):
+        field = f"{where} {dotted}" if dotted else where[:-1]
+    else:
+        field = (where + ("" if dotted.startswith("[") or not where else ".") + dotted) or "document"
+    raise InputError(field, found.value, found.allowed)
+
+
+def dotted_path(path: Sequence[str | int]) -> str:
+    """A violation's path in the project's wording: keys joined by dots, list indices in
+    brackets (``points[0].risks[1].risk``)."""
+    out = ""
+    for part in path:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out
+
+
+def subschema(schema: str | Path | Mapping[str, Any], definition: str) -> Mapping[str, Any]:
+    """The schema of one ``$defs`` entry of ``schema`` (its references still resolve), for a
+    part of a document checked on its own (one vehicle of a parameter set)."""
+    if not isinstance(schema, Mapping):
+        schema = load_schema(schema)
+    if definition not in (schema.get("$defs") or {}):
+        raise KeyError(definition)
+    return {"$defs": schema["$defs"], "$ref": f"#/$defs/{definition}"}
 
 
 def defaults(schema: str | Path | Mapping[str, Any]) -> dict[str, Any]:
@@ -267,11 +320,14 @@ def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequenc
     return dict(config)
 
 
-def finite_number(name: str, value: Any, *, positive: bool = False) -> float:
+def finite_number(name: str, value: Any, *, positive: bool = False, unit: str = "") -> float:
     """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
-    naming ``name``; booleans are not numbers."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(name, value, "a finite number" + (" > 0" if positive else ""))
+    naming ``name``; booleans are not numbers (numpy scalars are). ``unit`` is added to the
+    allowed text (``a finite number > 0 [s]``)."""
+    suffix = (" > 0" if positive else "") + (f" [{unit}]" if unit else "")
+    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating))
+            or not math.isfinite(value)):
+        raise InputError(name, value, "a finite number" + suffix)
     if positive and not value > 0:
-        raise InputError(name, value, "a number > 0")
+        raise InputError(name, value, "a number" + suffix)
     return float(value)

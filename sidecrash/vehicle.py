@@ -15,9 +15,9 @@ from typing import Any
 import numpy as np
 import shapely
 
+from . import schema
 from .units import G_ACCEL_m_s2
 from .errors import InputError
-from .params import require_number
 
 __all__ = [
     "Zone",
@@ -33,6 +33,12 @@ WHEEL_NAMES = ("FL", "FR", "RL", "RR")
 
 #: Relative tolerance for zone tiling checks [-].
 _TILING_RTOL = 1e-6
+
+#: Schema of one car of a parameter set (``$defs/vehicle`` of the parameter-set schema).
+VEHICLE_SCHEMA = schema.subschema("params", "vehicle")
+
+#: Defaults of a zone's keys (the zone coefficients k1, k2, k3 default to 0), from the schema.
+ZONE_DEFAULTS: dict[str, Any] = schema.defaults(schema.load_schema("params")["$defs"]["zone"])
 
 
 def rotation(psi_rad: float) -> np.ndarray:
@@ -184,31 +190,19 @@ def _ccw(poly: np.ndarray) -> np.ndarray:
 
 
 def _zone_from_params(spec: Mapping[str, Any], field: str, edge: str) -> Zone:
-    if not isinstance(spec, Mapping):
-        raise InputError(field, spec, "a mapping with name, polygon_m and k1/k2/k3")
-    allowed = {"name", "description", "polygon_m", "k1_N_per_m6", "k2_N_per_m4", "k3_N_per_m2"}
-    for key in spec:
-        if key not in allowed:
-            raise InputError(f"{field}.{key}", spec[key], "one of the keys: " + ", ".join(sorted(allowed)))
-    name = spec.get("name")
-    if not isinstance(name, str) or not name:
-        raise InputError(f"{field}.name", name, "a non-empty string")
+    """A zone of a car already checked against :data:`VEHICLE_SCHEMA`; what the schema cannot
+    say (a simple, convex outline with area, a rising loading curve) is checked here."""
+    name = spec["name"]
     field = f"{field}[{name}]"
-    raw = spec.get("polygon_m")
-    try:
-        poly = np.asarray(raw, dtype=float)
-    except (TypeError, ValueError):
-        poly = np.zeros((0,))
-    if poly.ndim != 2 or poly.shape[1] != 2 or poly.shape[0] < 3 or not np.all(np.isfinite(poly)):
-        raise InputError(f"{field}.polygon_m", raw, "a list of at least 3 finite [u, v] points [m]")
+    raw = spec["polygon_m"]
+    poly = np.asarray(raw, dtype=float)
     poly = _ccw(poly)
     geom = shapely.Polygon(poly)
     if not geom.is_valid or geom.area <= 0:
         raise InputError(f"{field}.polygon_m", raw, "a simple polygon with positive area")
     if abs(geom.convex_hull.area - geom.area) > _TILING_RTOL * geom.area:
         raise InputError(f"{field}.polygon_m", raw, "a convex polygon (the contact model needs convex zones)")
-    k = [require_number(spec, key, field) if key in spec else 0.0
-         for key in ("k1_N_per_m6", "k2_N_per_m4", "k3_N_per_m2")]
+    k = [float(spec.get(key, ZONE_DEFAULTS[key])) for key in ("k1_N_per_m6", "k2_N_per_m4", "k3_N_per_m2")]
     lo, hi = poly.min(axis=0), poly.max(axis=0)
     # Width b runs along the contact edge: along v for a front zone, along u for a side zone.
     along, across = (1, 0) if edge == "front" else (0, 1)
@@ -291,41 +285,23 @@ def vehicle_from_params(spec: Mapping[str, Any], name: str, tyre_allowed: Sequen
 
 def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[str] | None) -> Vehicle:
     field = f"vehicles.{name}"
-    if not isinstance(spec, Mapping):
-        raise InputError(field, spec, "a mapping of vehicle parameters")
-    allowed = {
-        "mass_kg", "yaw_inertia_kg_m2", "length_m", "width_m", "wheelbase_m", "front_overhang_m",
-        "track_m", "cg_to_front_axle_m", "tyre", "contact_edge", "elastic_fraction", "zones",
-        "crush_limit_m", "elastic_limit_m", "compartment_zones",
-    }
-    for key in spec:
-        if key not in allowed:
-            raise InputError(f"{field}.{key}", spec[key], "one of the keys: " + ", ".join(sorted(allowed)))
-    mass = require_number(spec, "mass_kg", field, minimum=0.0)
-    inertia = require_number(spec, "yaw_inertia_kg_m2", field, minimum=0.0)
-    length = require_number(spec, "length_m", field, minimum=0.0)
-    width = require_number(spec, "width_m", field, minimum=0.0)
-    wheelbase = require_number(spec, "wheelbase_m", field, minimum=0.0)
-    overhang = require_number(spec, "front_overhang_m", field, minimum=0.0, exclusive=False)
-    track = require_number(spec, "track_m", field, minimum=0.0)
-    a = require_number(spec, "cg_to_front_axle_m", field, minimum=0.0, exclusive=False)
+    schema.validate(spec, VEHICLE_SCHEMA, field)
+    mass, inertia, length, width, wheelbase, overhang, track, a, crush_limit, elastic = (
+        float(spec[key]) for key in ("mass_kg", "yaw_inertia_kg_m2", "length_m", "width_m", "wheelbase_m",
+                                     "front_overhang_m", "track_m", "cg_to_front_axle_m", "crush_limit_m",
+                                     "elastic_fraction"))
+    # Cross-field rules: the axles and the track fit the body.
     if wheelbase + overhang > length:
         raise InputError(f"{field}.wheelbase_m", wheelbase, f"wheelbase + front overhang <= length ({length} m)")
     if a > wheelbase:
         raise InputError(f"{field}.cg_to_front_axle_m", a, f"a value between 0 and the wheelbase {wheelbase} m")
     if track > width:
         raise InputError(f"{field}.track_m", track, f"a value <= the width {width} m")
-    crush_limit = require_number(spec, "crush_limit_m", field, minimum=0.0)
-    elastic = require_number(spec, "elastic_fraction", field, minimum=0.0)
-    if elastic >= 1.0:
-        raise InputError(f"{field}.elastic_fraction", elastic, "a number in (0, 1)")
-    elastic_limit = require_number(spec, "elastic_limit_m", field, minimum=0.0) if "elastic_limit_m" in spec else np.inf
-    edge = spec.get("contact_edge")
-    if edge not in ("front", "side"):
-        raise InputError(f"{field}.contact_edge", edge, "one of: front, side")
-    tyre = spec.get("tyre")
-    if tyre is not None and (not isinstance(tyre, str) or (tyre_allowed is not None and tyre not in tyre_allowed)):
-        raise InputError(f"{field}.tyre", tyre, "a tyre data set name" + (": " + ", ".join(tyre_allowed) if tyre_allowed else ""))
+    elastic_limit = float(spec["elastic_limit_m"]) if "elastic_limit_m" in spec else np.inf
+    edge = spec["contact_edge"]
+    tyre = spec["tyre"]
+    if tyre is not None and tyre_allowed is not None and tyre not in tyre_allowed:
+        raise InputError(f"{field}.tyre", tyre, "a tyre data set name: " + ", ".join(tyre_allowed))
 
     half_l, half_w = length / 2, width / 2
     outline = np.array([[-half_l, -half_w], [half_l, -half_w], [half_l, half_w], [-half_l, half_w]])
@@ -340,17 +316,13 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
     weight = mass * G_ACCEL_m_s2
     loads = np.array([front_share, front_share, 1 - front_share, 1 - front_share]) * weight / 2
 
-    zones_spec = spec.get("zones")
-    if not isinstance(zones_spec, list) or not zones_spec:
-        raise InputError(f"{field}.zones", zones_spec, "a non-empty list of zones")
-    zones = tuple(_zone_from_params(z, f"{field}.zones", edge) for z in zones_spec)
+    zones = tuple(_zone_from_params(z, f"{field}.zones", edge) for z in spec["zones"])
     names = [z.name for z in zones]
     if len(set(names)) != len(names):
         raise InputError(f"{field}.zones", names, "unique zone names")
     _check_tiling(zones, outline, edge, f"{field}.zones")
     compartment = spec.get("compartment_zones", names)
-    if (not isinstance(compartment, list) or not compartment
-            or any(not isinstance(z, str) or z not in names for z in compartment)):
+    if any(z not in names for z in compartment):
         raise InputError(f"{field}.compartment_zones", compartment, "a non-empty list of zone names: " + ", ".join(names))
     return Vehicle(name, mass, inertia, length, width, outline, cg, wheels, loads, zones, edge, elastic, tyre,
                    crush_limit, elastic_limit, tuple(compartment))

@@ -1,0 +1,168 @@
+# JSON Schema (2020-12) of a parameter set (sidecrash/data/params/<name>.yaml), read by
+# sidecrash.params.load_parameter_set; one car of it (vehicles.<car>) is checked against
+# $defs/vehicle by sidecrash.vehicle.vehicle_from_params. A derived set (key `base`) gives only
+# the values it replaces. What a schema cannot say stays in Python: zone geometry (convex,
+# inside the outline, tiling the contact edge), the loading curve rising, the axle layout
+# fitting the body, compartment zones naming existing zones.
+$schema: https://json-schema.org/draft/2020-12/schema
+title: sidecrash parameter set
+type: object
+additionalProperties: false
+properties:
+  name:
+    description: Name of the set (default the file stem).
+    type: string
+    minLength: 1
+  description:
+    description: One-line description of the cars and the dummy.
+    type: string
+  base:
+    description: A derived set's base (bundled name or YAML file); its values are kept where this set gives none.
+    type: string
+    minLength: 1
+    x-allowed: the name or file of the parameter set this one derives from
+  vehicles:
+    description: The striking car (A) and the struck car (B).
+    type: object
+    additionalProperties: false
+    x-allowed: a mapping with the cars striking and struck
+    properties:
+      striking:
+        description: Car A, deforming at its front.
+      struck:
+        description: Car B, deforming at its side.
+  dummy:
+    description: The side-impact dummy (head and torso solids), read by sidecrash.occupant.
+    $ref: "#/$defs/dummy"
+  provenance:
+    description: Source of every value, keyed by dotted path (`*` matches one level).
+    type: object
+    additionalProperties:
+      type: string
+      minLength: 1
+    x-allowed: a mapping of dotted paths to sources
+if:
+  required: [base]
+then:
+  properties:
+    vehicles:
+      properties:
+        striking: {$ref: "#/$defs/vehicle_fields"}
+        struck: {$ref: "#/$defs/vehicle_fields"}
+else:
+  required: [vehicles, dummy, provenance]
+  properties:
+    vehicles:
+      required: [striking, struck]
+      properties:
+        striking: {$ref: "#/$defs/vehicle"}
+        struck: {$ref: "#/$defs/vehicle"}
+$defs:
+  vehicle:
+    description: One complete car.
+    allOf:
+      - $ref: "#/$defs/vehicle_fields"
+      - required: [mass_kg, yaw_inertia_kg_m2, length_m, width_m, wheelbase_m, front_overhang_m,
+                   track_m, cg_to_front_axle_m, tyre, contact_edge, elastic_fraction, zones,
+                   crush_limit_m]
+  vehicle_fields:
+    description: The keys of a car (all optional here; $defs/vehicle requires them).
+    type: object
+    additionalProperties: false
+    x-allowed: a mapping of vehicle parameters
+    properties:
+      mass_kg: {description: "Mass m_k [kg].", type: number, exclusiveMinimum: 0}
+      yaw_inertia_kg_m2: {description: "Yaw inertia J_Ck about the CG [kg m^2].", type: number, exclusiveMinimum: 0}
+      length_m: {description: "Body length [m].", type: number, exclusiveMinimum: 0}
+      width_m: {description: "Body width [m].", type: number, exclusiveMinimum: 0}
+      wheelbase_m: {description: "Wheelbase [m] (wheelbase + front overhang <= length).", type: number, exclusiveMinimum: 0}
+      front_overhang_m: {description: "Front bumper to front axle [m].", type: number, minimum: 0}
+      track_m: {description: "Track width [m] (<= width).", type: number, exclusiveMinimum: 0}
+      cg_to_front_axle_m: {description: "CG behind the front axle [m] (<= wheelbase).", type: number, minimum: 0}
+      tyre:
+        description: Tyre data set (sidecrash/data/tyres), or null for a body without tyre forces.
+        type: [string, "null"]
+        minLength: 1
+        x-allowed: a tyre data set name or null
+      contact_edge:
+        description: Edge the zones line, front (car A) or side (car B).
+        enum: [front, side]
+      elastic_fraction:
+        description: eps0, elastic share of a small maximum crush recovered on unloading [-].
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        x-allowed: a number in (0, 1)
+      elastic_limit_m:
+        description: e_max, the largest elastic recovery of a zone [m] (absent = no limit).
+        type: number
+        exclusiveMinimum: 0
+      crush_limit_m:
+        description: Crushable depth behind the contact edge [m].
+        type: number
+        exclusiveMinimum: 0
+      compartment_zones:
+        description: Zones lining the passenger compartment, whose crush is the intrusion (default all).
+        type: array
+        minItems: 1
+        items: {type: string, minLength: 1}
+      zones:
+        description: Deformation zones, convex, tiling the contact edge without overlap.
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/zone"}
+        x-allowed: a non-empty list of zones
+  zone:
+    description: One deformation zone, R(p) = k1 p^3 + k2 p^2 + k3 p [N] for deformation area p [m^2] (eq. 10).
+    type: object
+    additionalProperties: false
+    required: [name, polygon_m]
+    properties:
+      name: {description: "Zone name (B3).", type: string, minLength: 1}
+      description: {description: "What the zone is (front door).", type: string}
+      polygon_m:
+        description: Convex outline in the car's frame, [u, v] points [m].
+        type: array
+        minItems: 3
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: number}
+        x-allowed: a list of at least 3 finite [u, v] points [m]
+      k1_N_per_m6: {description: "Cubic coefficient k1 [N/m^6].", type: number, default: 0.0}
+      k2_N_per_m4: {description: "Quadratic coefficient k2 [N/m^4].", type: number, default: 0.0}
+      k3_N_per_m2: {description: "Linear coefficient k3 [N/m^2].", type: number, default: 0.0}
+  dummy:
+    type: object
+    required: [solids]
+    properties:
+      type: {description: "Dummy type (ES-2re).", type: string}
+      seat_side: {description: "Side of the dummy's seat in the struck car.", enum: [left, right]}
+      solids:
+        description: The head and torso solids.
+        type: object
+        additionalProperties: false
+        required: [head, torso]
+        properties:
+          head: {$ref: "#/$defs/solid"}
+          torso: {$ref: "#/$defs/solid"}
+  solid:
+    description: One dummy solid (sidecrash.occupant.DummySolid).
+    type: object
+    additionalProperties: false
+    required: [mass_kg, u_m, v_m, half_width_m, clearance_m, k_u_N_per_m, d_u_N_s_per_m, k_v_N_per_m,
+               d_v_N_s_per_m, k_door_N_per_m, door_damping_s_per_m, intrusion_factor]
+    properties:
+      mass_kg: {description: "Mass [kg].", type: number, exclusiveMinimum: 0}
+      u_m: {description: "Station along the car [m].", type: number}
+      v_m: {description: "Offset across the car [m].", type: number}
+      half_width_m: {description: "Half width [m].", type: number, exclusiveMinimum: 0}
+      clearance_m: {description: "Gap to the door trim [m].", type: number, exclusiveMinimum: 0}
+      k_u_N_per_m: {description: "Seat stiffness along the car [N/m].", type: number, exclusiveMinimum: 0}
+      d_u_N_s_per_m: {description: "Seat damping along the car [N s/m].", type: number, minimum: 0}
+      k_v_N_per_m: {description: "Seat stiffness across the car [N/m].", type: number, exclusiveMinimum: 0}
+      d_v_N_s_per_m: {description: "Seat damping across the car [N s/m].", type: number, minimum: 0}
+      k_door_N_per_m: {description: "Door contact stiffness [N/m].", type: number, exclusiveMinimum: 0}
+      door_damping_s_per_m: {description: "Hunt-Crossley damping factor alpha [s/m].", type: number, minimum: 0}
+      intrusion_factor: {description: "Intrusion at this height per unit crush [-].", type: number, minimum: 0}
