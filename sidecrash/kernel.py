@@ -39,7 +39,7 @@ from numba.extending import register_jitable
 from . import occupant
 from .collision import CollisionModel, CollisionRun, ContactSeries, step_counts
 from .contact import _AREA_EPS_m2, PAIR_FIELDS
-from .tyre import _TINY as _tyre_tiny
+from .tyre import TINY as _tyre_tiny
 
 __all__ = ["collision_arrays", "forces_on_grid", "integrate", "integrate_solid"]
 

@@ -91,10 +91,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from . import schema
 from .errors import InputError
-from .yamlio import load_text
+from .yamlio import read_yaml_file
 
 __all__ = [
     "V_N_DEFAULT_m_s",
@@ -110,6 +110,7 @@ __all__ = [
     "tmeasy_forces",
     "slips",
     "tyre_forces",
+    "TINY",
 ]
 
 #: Default fictitious velocity in the slip denominators [m/s] (see the module docstring).
@@ -121,11 +122,16 @@ WHEEL_STATES = ("rolling", "locked")
 #: Folder of the bundled tyre data sets (``<name>.yaml``).
 TYRE_DATA_DIR = Path(__file__).resolve().parent / "data" / "tyres"
 
+#: Defaults of a tyre data file's optional keys (``mu_ref``), from its schema
+#: (``sidecrash/data/schemas/tyre.schema.yaml``).
+TYRE_DEFAULTS: dict[str, Any] = schema.defaults("tyre")
+
 # Smallest load ratio Fz/Fz_nom used to evaluate the per-unit-load characteristic; the force is
 # multiplied by max(Fz, 0) afterwards, so a wheel in the air gives exactly zero force.
 _Q_MIN = 1.0e-9
-# Guard for divisions by the squared slip magnitude (zero slip -> zero force, no NaN).
-_TINY = 1.0e-300
+#: Guard for divisions by the squared slip magnitude (zero slip -> zero force, no NaN); the
+#: compiled kernel (sidecrash.kernel) uses the same value.
+TINY = 1.0e-300
 
 _DIRS = ("x", "y")
 _LOADS = ("pn", "p2n")
@@ -293,7 +299,7 @@ class TMeasyParameters:
     FyS_p2n_N: float
     syS_pn: float
     syS_p2n: float
-    mu_ref: float = 0.8
+    mu_ref: float = TYRE_DEFAULTS["mu_ref"]
     name: str = "custom"
     source: str = ""
     _coef: _Coefficients = field(init=False, repr=False, compare=False)
@@ -302,14 +308,10 @@ class TMeasyParameters:
         for f in fields(self):
             if f.name in ("name", "source", "_coef"):
                 continue
-            v = getattr(self, f.name)
-            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-                raise InputError(f.name, v, "a number")
-            object.__setattr__(self, f.name, float(v))
-        if not (math.isfinite(self.Fz_nom_N) and self.Fz_nom_N > 0.0):
-            raise InputError("Fz_nom_N", self.Fz_nom_N, "a finite load > 0 [N]")
-        if not (math.isfinite(self.mu_ref) and self.mu_ref > 0.0):
-            raise InputError("mu_ref", self.mu_ref, "a finite friction coefficient > 0")
+            positive = f.name in ("Fz_nom_N", "mu_ref")
+            value = schema.finite_number(f.name, getattr(self, f.name), positive=positive,
+                                         unit="N" if f.name == "Fz_nom_N" else "")
+            object.__setattr__(self, f.name, value)
         load_of = {"pn": self.Fz_nom_N, "p2n": 2.0 * self.Fz_nom_N}
         ratios = {}
         for d in _DIRS:
@@ -341,11 +343,7 @@ class TMeasyParameters:
         **kwargs
             ``mu_ref``, ``name``, ``source``.
         """
-        if isinstance(Fz_nom_N, bool) or not isinstance(Fz_nom_N, (int, float, np.floating,
-                                                                    np.integer)):
-            raise InputError("Fz_nom_N", Fz_nom_N, "a finite load > 0 [N]")
-        if not (math.isfinite(Fz_nom_N) and Fz_nom_N > 0.0):
-            raise InputError("Fz_nom_N", Fz_nom_N, "a finite load > 0 [N]")
+        Fz_nom_N = schema.finite_number("Fz_nom_N", Fz_nom_N, positive=True, unit="N")
         load_of = {"pn": float(Fz_nom_N), "p2n": 2.0 * float(Fz_nom_N)}
         values = {}
         for (d, load, q), v in ratios.items():
@@ -375,16 +373,7 @@ def _parse_tyre_file(path: Path) -> Any:
         key = None
     if key is not None and key in _PARSED:
         return copy.deepcopy(_PARSED[key])
-    try:
-        raw = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError("tyre", str(path), f"a readable UTF-8 YAML file ({exc})") from None
-    try:
-        doc = load_text(raw, str(path))
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}" if mark is not None else str(path)
-        raise InputError(where, getattr(exc, "problem", str(exc)), "valid YAML") from None
+    doc = read_yaml_file(path, "tyre")
     if key is not None:
         _PARSED[key] = copy.deepcopy(doc)
     return doc
@@ -418,15 +407,10 @@ def load_tyre(name_or_path: str | os.PathLike, Fz_nom_N: float) -> TMeasyParamet
     text = os.fspath(name_or_path)
     is_path = (isinstance(name_or_path, os.PathLike) or text.endswith((".yaml", ".yml"))
                or os.sep in text or (os.altsep is not None and os.altsep in text))
-    if is_path:
-        path = Path(text)
-        if not path.is_file():
-            raise InputError("tyre", text, "an existing YAML file, or a tyre name: one of: "
-                             + ", ".join(valid))
-    else:
-        if text not in valid:
-            raise InputError("tyre", text, "one of: " + ", ".join(valid))
-        path = TYRE_DATA_DIR / f"{text}.yaml"
+    path = Path(text) if is_path else TYRE_DATA_DIR / f"{text}.yaml"
+    if not path.is_file() if is_path else text not in valid:
+        raise InputError("tyre", text, ("an existing YAML file, or a tyre name: " if is_path else "")
+                         + "one of: " + ", ".join(valid))
     key = None
     if isinstance(Fz_nom_N, (int, float, np.floating)) and not isinstance(Fz_nom_N, bool):
         try:
@@ -454,27 +438,24 @@ def _tyre_from_file(path: Path, Fz_nom_N: float) -> TMeasyParameters:
     """Read, check and scale a tyre file (see :func:`load_tyre`)."""
     doc = _parse_tyre_file(path)
     fname = path.name
-    if not isinstance(doc, Mapping):
-        raise InputError(fname, type(doc).__name__, "a YAML mapping with keys longitudinal, lateral")
-
+    if isinstance(doc, dict):
+        # A missing section is named by its first missing value (lateral.Fz_nom.dF0_per_Fz).
+        for direction in _YAML_DIR.values():
+            section = doc.setdefault(direction, {})
+            for load in _YAML_LOAD.values():
+                if isinstance(section, dict):
+                    section.setdefault(load, {})
+    schema.validate(doc, "tyre", f"{fname}:")
     ratios: dict[tuple[str, str, str], float] = {}
     for d in _DIRS:
         for load in _LOADS:
             for q in _QTYS:
-                key = _yaml_key(d, load, q)
                 node: Any = doc
-                for part in key.split("."):
-                    node = node.get(part) if isinstance(node, Mapping) else None
-                if isinstance(node, bool) or not isinstance(node, (int, float)):
-                    raise InputError(f"{fname}: {key}", node,
-                                     "a number > 0" if node is None else "a number")
+                for part in _yaml_key(d, load, q).split("."):
+                    node = node[part]
                 ratios[(d, load, q)] = float(node)
     _validate_ratios(ratios, _yaml_key, where=f"{fname}: ")
-
-    mu_ref = doc.get("mu_ref", 0.8)
-    if isinstance(mu_ref, bool) or not isinstance(mu_ref, (int, float)) or not (
-            math.isfinite(mu_ref) and mu_ref > 0):
-        raise InputError(f"{fname}: mu_ref", mu_ref, "a friction coefficient > 0")
+    mu_ref = doc.get("mu_ref", TYRE_DEFAULTS["mu_ref"])
     return TMeasyParameters.from_ratios(
         ratios, Fz_nom_N, mu_ref=float(mu_ref), name=str(doc.get("name", path.stem)),
         source=str(doc.get("source", "")).strip())
@@ -552,9 +533,7 @@ def friction_scale(params: TMeasyParameters, mu) -> np.ndarray | float:
 
 
 def _check_mu(mu):
-    if isinstance(mu, float):  # fast path (also numpy float64)
-        if not (0.0 < mu < math.inf):
-            raise InputError("mu", mu, "a finite road friction coefficient > 0")
+    if isinstance(mu, float) and 0.0 < mu < math.inf:  # fast path (also numpy float64)
         return mu
     try:
         arr = np.asarray(mu, dtype=float)
@@ -627,7 +606,7 @@ def combined_forces(s_x, s_y, char: TyreCharacteristic) -> tuple[np.ndarray, np.
     sNy = s_y * char.inv_hy
     sNx2 = sNx * sNx
     s2 = sNx2 + sNy * sNy
-    s2g = np.maximum(s2, _TINY)
+    s2g = np.maximum(s2, TINY)
     c2 = sNx2 / s2g                       # cos^2(phi); 0 at zero slip (then sin^2 = 1)
     Px2, Py2 = char.Px2, char.Py2
     if Px2.ndim != c2.ndim + 1:           # wheel axis last: let slips carry leading axes
@@ -643,11 +622,11 @@ def combined_forces(s_x, s_y, char: TyreCharacteristic) -> tuple[np.ndarray, np.
     # direction: TMeasy's (cos phi, sin phi) in adhesion, blended to the slip direction (opposite
     # the sliding velocity) at full sliding
     inv_s = 1.0 / np.sqrt(s2g)
-    inv_sp = 1.0 / np.sqrt(np.maximum(s_x * s_x + s_y * s_y, _TINY))
+    inv_sp = 1.0 / np.sqrt(np.maximum(s_x * s_x + s_y * s_y, TINY))
     g = 1.0 - h
     ex = g * sNx * inv_s + h * s_x * inv_sp
     ey = g * sNy * inv_s + h * s_y * inv_sp
-    fn = F / np.maximum(np.sqrt(ex * ex + ey * ey), _TINY)
+    fn = F / np.maximum(np.sqrt(ex * ex + ey * ey), TINY)
     return fn * ex, fn * ey
 
 
@@ -675,16 +654,12 @@ def tmeasy_forces(s_x, s_y, Fz_N, params: TMeasyParameters, mu) -> tuple[np.ndar
 
 def _locked(wheel_state):
     """``True``/``False`` or a boolean array (``True`` = locked) from a wheel-state argument."""
-    if isinstance(wheel_state, str):
-        if wheel_state == "rolling":
-            return False
-        if wheel_state == "locked":
-            return True
-        raise InputError("wheel_state", wheel_state, "one of: " + ", ".join(WHEEL_STATES))
+    if isinstance(wheel_state, str) and wheel_state in WHEEL_STATES:
+        return wheel_state == "locked"
     arr = np.asarray(wheel_state)
     if arr.dtype == bool:
         return arr
-    if arr.dtype.kind in "US" and arr.size and np.all(np.isin(arr, WHEEL_STATES)):
+    if not isinstance(wheel_state, str) and arr.dtype.kind in "US" and arr.size and np.all(np.isin(arr, WHEEL_STATES)):
         return arr == "locked"
     raise InputError("wheel_state", wheel_state,
                      "one of: " + ", ".join(WHEEL_STATES)
@@ -715,9 +690,7 @@ def slips(v_x_m_s, v_y_m_s, wheel_state="rolling", v_N_m_s: float = V_N_DEFAULT_
     InputError
         For an unknown wheel state or ``v_N <= 0``.
     """
-    if isinstance(v_N_m_s, bool) or not (isinstance(v_N_m_s, (int, float, np.integer))
-                                         and 0.0 < v_N_m_s < math.inf):
-        raise InputError("v_N_m_s", v_N_m_s, "a finite velocity > 0 [m/s]")
+    schema.finite_number("v_N_m_s", v_N_m_s, positive=True, unit="m/s")
     locked = _locked(wheel_state)
     vx = np.asarray(v_x_m_s, dtype=float)
     vy = np.asarray(v_y_m_s, dtype=float)

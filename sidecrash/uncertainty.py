@@ -39,6 +39,7 @@ from .atomic import atomic_write_csv, atomic_write_parquet
 from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -105,40 +106,25 @@ class InputSet:
         return [i.name for i in self.inputs]
 
 
-def _validate(data: Any, schema_path: Path, field: str) -> None:
-    """Check ``data`` against a JSON schema (YAML file); the first error becomes an InputError."""
-    import jsonschema
-
-    schema = read_yaml_file(schema_path, "schema")
-    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(data), key=lambda e: list(e.absolute_path))
-    if errors:
-        err = errors[0]
-        where = ".".join(str(p) for p in err.absolute_path)
-        raise InputError(f"{field}.{where}" if where else field, err.instance, err.message)
-
-
 def load_inputs(name_or_path: str | Path = "sedan-2001") -> InputSet:
     """Load an input-uncertainty file by bundled name or path (checked by its schema)."""
     text = str(name_or_path)
     path = Path(text)
     if not (path.suffix in {".yaml", ".yml"} or path.exists()):
-        names = sorted(p.stem for p in UNCERTAINTY_DIR.glob("*.yaml") if p.stem != "schema")
+        names = sorted(p.stem for p in UNCERTAINTY_DIR.glob("*.yaml"))
         if text not in names:
             raise InputError("uncertainty.inputs", text, "an input-uncertainty file or one of: " + ", ".join(names))
         path = UNCERTAINTY_DIR / f"{text}.yaml"
     data = read_yaml_file(path, "uncertainty.inputs")
-    _validate(data, UNCERTAINTY_DIR / "schema.yaml", "uncertainty.inputs")
+    schema.validate(data, "uncertainty", "uncertainty.inputs")
     inputs = []
     for k, entry in enumerate(data["inputs"]):
         dist = entry["distribution"]
-        needed = _DISTRIBUTIONS[dist][1]
         par = entry["parameters"]
-        if set(par) != set(needed):
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, f"the keys {', '.join(needed)} for {dist}")
-        if dist == "truncnormal" and not par["low"] < par["mean"] < par["high"]:
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, "low < mean < high")
-        if dist == "uniform" and not par["low"] < par["high"]:
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, "low < high")
+        # Cross-field rule: the bounds in order (and the mean between them).
+        order = {"truncnormal": ("low", "mean", "high"), "uniform": ("low", "high")}.get(dist, ())
+        if any(not par[lo] < par[hi] for lo, hi in zip(order, order[1:])):
+            raise InputError(f"uncertainty.inputs.inputs[{k}].parameters", par, " < ".join(order))
         inputs.append(UncertainInput(entry["name"], dist, dict(par), entry["mode"], tuple(entry["targets"]), entry["source"]))
     names = [i.name for i in inputs]
     if len(set(names)) != len(names):

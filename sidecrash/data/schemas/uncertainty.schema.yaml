@@ -1,4 +1,6 @@
-# JSON Schema (2020-12) of an input-uncertainty file (sidecrash.uncertainty.load_inputs).
+# JSON Schema (2020-12) of an input-uncertainty file (sidecrash/data/uncertainty/<name>.yaml),
+# read by sidecrash.uncertainty.load_inputs. Kept in Python: low < mean < high of a truncated
+# normal and low < high of a uniform distribution, unique input names.
 $schema: https://json-schema.org/draft/2020-12/schema
 title: sidecrash input uncertainty
 type: object
@@ -56,3 +58,29 @@ properties:
           description: Source of the distribution, or the stated reason for it.
           type: string
           minLength: 10
+      allOf:
+        - if: {properties: {distribution: {const: uniform}}, required: [distribution]}
+          then: {properties: {parameters: {$ref: "#/$defs/uniform"}}}
+        - if: {properties: {distribution: {const: normal}}, required: [distribution]}
+          then: {properties: {parameters: {$ref: "#/$defs/normal"}}}
+        - if: {properties: {distribution: {const: truncnormal}}, required: [distribution]}
+          then: {properties: {parameters: {$ref: "#/$defs/truncnormal"}}}
+        - if: {properties: {distribution: {const: lognormal}}, required: [distribution]}
+          then: {properties: {parameters: {$ref: "#/$defs/lognormal"}}}
+$defs:
+  uniform:
+    required: [low, high]
+    propertyNames: {enum: [low, high]}
+    x-allowed: the keys low, high for uniform
+  normal:
+    required: [mean, sd]
+    propertyNames: {enum: [mean, sd]}
+    x-allowed: the keys mean, sd for normal
+  truncnormal:
+    required: [low, high, mean, sd]
+    propertyNames: {enum: [low, high, mean, sd]}
+    x-allowed: the keys low, high, mean, sd for truncnormal
+  lognormal:
+    required: [median, sigma]
+    propertyNames: {enum: [median, sigma]}
+    x-allowed: the keys median, sigma for lognormal
