@@ -39,9 +39,11 @@ from collections.abc import Mapping
 from types import MappingProxyType
 
 import numpy as np
-from scipy.signal import lfilter, lfilter_zi
+from scipy.integrate import cumulative_trapezoid
+from scipy.signal import filtfilt
 
 from .errors import InputError
+from .schema import finite_number
 
 __all__ = [
     "CFC_CLASSES",
@@ -52,6 +54,8 @@ __all__ = [
     "cfc_filter",
     "j211_coefficients",
     "sampling_interval_s",
+    "finite_1d",
+    "time_series",
     "resultant",
     "integrate",
     "delta_v",
@@ -129,25 +133,60 @@ def cfc_for(channel_type: str, overrides: Mapping[str, int] | None = None) -> in
 
 def _check_class(cfc_class, field: str = "cfc_class") -> int:
     """Return ``cfc_class`` as int, or raise if it is not one of :data:`CFC_CLASSES`."""
-    if isinstance(cfc_class, bool) or not isinstance(cfc_class, (int, float, np.integer)):
-        raise InputError(field, cfc_class, "one of: " + ", ".join(map(str, CFC_CLASSES)))
-    if cfc_class not in CFC_CLASSES:
+    if isinstance(cfc_class, bool) or not isinstance(cfc_class, (int, float, np.integer)) or cfc_class not in CFC_CLASSES:
         raise InputError(field, cfc_class, "one of: " + ", ".join(map(str, CFC_CLASSES)))
     return int(cfc_class)
 
 
-def _as_finite_1d(x, field: str) -> np.ndarray:
-    """Convert to a 1-D float array and check that every value is finite."""
+def finite_1d(values, field: str) -> np.ndarray:
+    """``values`` as a 1-D float array of finite numbers, else one :class:`InputError` naming
+    ``field`` (or ``field[k]``, the first non-finite sample)."""
     try:
-        arr = np.asarray(x, dtype=float)
+        arr = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise InputError(field, type(x).__name__, "a 1-D array of finite numbers") from None
-    if arr.ndim != 1:
-        raise InputError(f"{field}.shape", arr.shape, "a 1-D array")
+        arr = None
+    if arr is None or arr.ndim != 1:
+        raise InputError(field, values if arr is None else f"array of shape {arr.shape}",
+                         "a one-dimensional array of finite numbers")
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         raise InputError(f"{field}[{bad[0]}]", float(arr[bad[0]]), "a finite number")
     return arr
+
+
+def time_series(t_s, channels: Mapping[str, object], *, min_samples: int = 2,
+                size_suffix: str = "") -> tuple[np.ndarray, ...]:
+    """Sample times and the channels sampled at them, checked: finite 1-D arrays of one length,
+    at least ``min_samples`` samples, strictly increasing times.
+
+    Parameters
+    ----------
+    t_s : array_like
+        Sample times [s].
+    channels : mapping
+        Name (as the message names it, ``a_g``) -> values.
+    min_samples : int
+        Fewest samples accepted [-].
+    size_suffix : str
+        Appended to the name of a wrong length (``".size"``: ``x.size``).
+
+    Returns
+    -------
+    tuple of ndarray
+        ``(t, *channels)`` as float arrays.
+    """
+    t = finite_1d(t_s, "t_s")
+    arrays = [finite_1d(values, name) for name, values in channels.items()]
+    for name, arr in zip(channels, arrays):
+        if arr.size != t.size:
+            raise InputError(f"{name}{size_suffix}", f"{arr.size} samples", f"as many samples as t_s ({t.size})")
+    if t.size < min_samples:
+        raise InputError(f"t_s{size_suffix}", f"{t.size} samples", f"at least {min_samples} samples")
+    not_increasing = np.flatnonzero(np.diff(t) <= 0.0)
+    if not_increasing.size:
+        k = int(not_increasing[0]) + 1
+        raise InputError(f"t_s[{k}]", float(t[k]), f"strictly increasing times: a value > t_s[{k - 1}] = {t[k - 1]!r}")
+    return (t, *arrays)
 
 
 def sampling_interval_s(t_s) -> float:
@@ -169,15 +208,8 @@ def sampling_interval_s(t_s) -> float:
         Non-finite or unsorted times, fewer than two samples, or an interval that differs
         from the mean by more than :data:`UNIFORM_SAMPLING_RTOL` (relative).
     """
-    t = _as_finite_1d(t_s, "t_s")
-    if t.size < 2:
-        raise InputError("t_s.size", int(t.size), "at least 2 samples")
+    (t,) = time_series(t_s, {}, size_suffix=".size")
     steps = np.diff(t)
-    not_increasing = np.flatnonzero(steps <= 0.0)
-    if not_increasing.size:
-        k = int(not_increasing[0])
-        raise InputError(f"t_s[{k + 1}]", float(t[k + 1]),
-                         f"strictly increasing times (> t_s[{k}] = {t[k]!r})")
     dt = (t[-1] - t[0]) / (t.size - 1)
     worst = int(np.argmax(np.abs(steps - dt)))
     if abs(steps[worst] - dt) > UNIFORM_SAMPLING_RTOL * dt:
@@ -212,8 +244,7 @@ def j211_coefficients(cfc_class: int, dt_s: float) -> tuple[np.ndarray, np.ndarr
         (2.0775 * CFC must be below the Nyquist frequency).
     """
     cfc = _check_class(cfc_class)
-    if not (math.isfinite(dt_s) and dt_s > 0.0):
-        raise InputError("dt_s", dt_s, "a sample interval > 0 [s]")
+    finite_number("dt_s", dt_s, positive=True, unit="s")
     wd = 2.0 * math.pi * cfc * J211_DESIGN_FACTOR
     half_angle = wd * dt_s / 2.0
     if half_angle >= _MAX_HALF_ANGLE_RAD:
@@ -229,22 +260,6 @@ def j211_coefficients(cfc_class: int, dt_s: float) -> tuple[np.ndarray, np.ndarr
     b1 = -2.0 * (wa * wa - 1.0) / denom
     b2 = (-1.0 + sqrt2 * wa - wa * wa) / denom
     return np.array([a0, a1, a2]), np.array([1.0, -b1, -b2])
-
-
-def _inverted_mirror_pad(x: np.ndarray, n_pad: int) -> np.ndarray:
-    """Extend ``x`` by ``n_pad`` point-reflected samples at each end."""
-    if n_pad == 0:
-        return x
-    head = 2.0 * x[0] - x[n_pad:0:-1]
-    tail = 2.0 * x[-1] - x[-2:-n_pad - 2:-1]
-    return np.concatenate([head, x, tail])
-
-
-def _one_pass(b: np.ndarray, a: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """One forward pass of the J211 recursion, started in steady state for ``x[0]``."""
-    zi = lfilter_zi(b, a) * x[0]
-    y, _ = lfilter(b, a, x, zi=zi)
-    return y
 
 
 def cfc_filter(t_s, x, cfc_class: int, *, pad_s: float = DEFAULT_PAD_S) -> np.ndarray:
@@ -278,21 +293,14 @@ def cfc_filter(t_s, x, cfc_class: int, *, pad_s: float = DEFAULT_PAD_S) -> np.nd
         non-uniform times, mismatched lengths, or a sample rate too low for the class.
     """
     cfc = _check_class(cfc_class)
-    values = _as_finite_1d(x, "x")
-    t = _as_finite_1d(t_s, "t_s")
-    if t.size != values.size:
-        raise InputError("x.size", int(values.size), f"same length as t_s ({t.size})")
-    if values.size < _MIN_SAMPLES:
-        raise InputError("x.size", int(values.size), f"at least {_MIN_SAMPLES} samples")
-    if not (isinstance(pad_s, (int, float)) and math.isfinite(pad_s) and pad_s >= 0.0):
+    t, values = time_series(t_s, {"x": x}, min_samples=_MIN_SAMPLES, size_suffix=".size")
+    if isinstance(pad_s, bool) or not isinstance(pad_s, (int, float)) or not 0.0 <= pad_s < math.inf:
         raise InputError("pad_s", pad_s, "a padding length >= 0 [s]")
     dt = sampling_interval_s(t)
     b, a = j211_coefficients(cfc, dt)
     n_pad = min(int(round(pad_s / dt)), values.size - 1)
-    padded = _inverted_mirror_pad(values, n_pad)
-    forward = _one_pass(b, a, padded)
-    both = _one_pass(b, a, forward[::-1])[::-1]
-    return both[n_pad:n_pad + values.size].copy()
+    # Inverted-mirror ("odd") padding, each pass started in steady state for its first sample.
+    return filtfilt(b, a, values, padtype="odd", padlen=n_pad)
 
 
 def resultant(*components) -> np.ndarray:
@@ -310,7 +318,7 @@ def resultant(*components) -> np.ndarray:
     """
     if len(components) < 2:
         raise InputError("components", len(components), "at least 2 component signals")
-    arrays = [_as_finite_1d(c, f"components[{i}]") for i, c in enumerate(components)]
+    arrays = [finite_1d(c, f"components[{i}]") for i, c in enumerate(components)]
     n = arrays[0].size
     for i, arr in enumerate(arrays):
         if arr.size != n:
@@ -336,20 +344,9 @@ def integrate(t_s, a_m_s2, v0: float = 0.0) -> np.ndarray:
     ndarray, shape (n,)
         Velocity [m/s], ``v[0] = v0``.
     """
-    t = _as_finite_1d(t_s, "t_s")
-    a = _as_finite_1d(a_m_s2, "a_m_s2")
-    if t.size != a.size:
-        raise InputError("a_m_s2.size", int(a.size), f"same length as t_s ({t.size})")
-    if t.size < 2:
-        raise InputError("t_s.size", int(t.size), "at least 2 samples")
-    steps = np.diff(t)
-    if np.any(steps <= 0.0):
-        k = int(np.flatnonzero(steps <= 0.0)[0])
-        raise InputError(f"t_s[{k + 1}]", float(t[k + 1]), "strictly increasing times")
-    if not math.isfinite(v0):
-        raise InputError("v0", v0, "a finite velocity [m/s]")
-    increments = 0.5 * (a[1:] + a[:-1]) * steps
-    return v0 + np.concatenate([[0.0], np.cumsum(increments)])
+    t, a = time_series(t_s, {"a_m_s2": a_m_s2}, size_suffix=".size")
+    finite_number("v0", v0, unit="m/s")
+    return v0 + cumulative_trapezoid(a, t, initial=0.0)
 
 
 #: Modes of :func:`delta_v`.
@@ -381,19 +378,15 @@ def delta_v(t_s, a_m_s2, *, t_start_s: float | None = None, t_end_s: float | Non
     """
     if mode not in DELTA_V_MODES:
         raise InputError("mode", mode, "one of: " + ", ".join(DELTA_V_MODES))
-    t = _as_finite_1d(t_s, "t_s")
-    a = _as_finite_1d(a_m_s2, "a_m_s2")
-    if t.size != a.size:
-        raise InputError("a_m_s2.size", int(a.size), f"same length as t_s ({t.size})")
-    lo = t[0] if t_start_s is None else t_start_s
-    hi = t[-1] if t_end_s is None else t_end_s
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise InputError("t_start_s, t_end_s", (t_start_s, t_end_s),
-                         "finite times with t_start_s < t_end_s")
-    inside = (t >= lo) & (t <= hi)
+    t, a = time_series(t_s, {"a_m_s2": a_m_s2}, min_samples=0, size_suffix=".size")
+    lo = t[0] if t_start_s is None and t.size else t_start_s
+    hi = t[-1] if t_end_s is None and t.size else t_end_s
+    window = (math.isfinite(lo) and math.isfinite(hi) and lo < hi) if lo is not None and hi is not None else False
+    inside = (t >= lo) & (t <= hi) if window else np.zeros(t.size, dtype=bool)
     if np.count_nonzero(inside) < 2:
+        span = f"[{t[0]!r}, {t[-1]!r}] s" if t.size else "the record (empty)"
         raise InputError("t_start_s, t_end_s", (t_start_s, t_end_s),
-                         f"a window holding at least 2 samples of [{t[0]!r}, {t[-1]!r}] s")
+                         f"finite times t_start_s < t_end_s holding at least 2 samples of {span}")
     v = integrate(t[inside], a[inside])
     if mode == "end":
         return float(v[-1])
