@@ -194,7 +194,7 @@ def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violatio
 
     For a loader that names the offending value its own way (a file and line, a list entry by
     its name); :func:`validate` is the usual caller. A missing required key is named by itself
-    (value ``None``), an unknown one likewise.
+    (value ``None``), an unknown one likewise, and a key refused by ``propertyNames``.
     """
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
@@ -203,7 +203,9 @@ def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violatio
         return None
     path: list[str | int] = list(error.absolute_path)
     value = error.instance
-    if error.validator == "required":
+    if "propertyNames" in error.absolute_schema_path:
+        path.append(str(value))  # the offending key names itself
+    elif error.validator == "required":
         missing = [k for k in error.validator_value if not (isinstance(value, Mapping) and k in value)]
         path.append(missing[0] if missing else "")
         value = None

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from .. import injury
+from .. import injury, injurycurves
 
 __all__ = ["register", "run", "format_report"]
 
@@ -79,8 +79,8 @@ def _p(value: float | None) -> str:
     return MISSING if value is None else f"{value:.{PROBABILITY_DECIMALS}f}"
 
 
-def format_report(hic36: float, rib_mm: float, curve_set: injury.CurveSet,
-                  extra: injury.CurveSet | None = None) -> str:
+def format_report(hic36: float, rib_mm: float, curve_set: injurycurves.CurveSet,
+                  extra: injurycurves.CurveSet | None = None) -> str:
     """Text report of the ES-2re risks (and of the extra file's own curves).
 
     Parameters
@@ -143,10 +143,10 @@ def run(args: argparse.Namespace) -> int:
         Bad values or a bad curve file (the CLI prints one line and exits with status 2).
     """
     extra = None
-    curve_set = injury.builtin_curves()
+    curve_set = injurycurves.builtin_curves()
     if args.curves is not None:
-        extra = injury.load_curves(args.curves)
-        curve_set = injury.combine_curves(curve_set, extra)
+        extra = injurycurves.load_curves(args.curves)
+        curve_set = injurycurves.combine_curves(curve_set, extra)
     report = format_report(args.hic36, args.rib_mm, curve_set, extra)  # all checks before output
     print(report)
     return 0

@@ -17,9 +17,11 @@ properties:
       Which curve gives each ES-2re risk of sidecrash.injury.es2re_risks: keys P_head_AIS<n>
       (from HIC36) and P_torso_AIS<n> (from rib_deflection_mm), values curve names.
     type: [object, "null"]
-    propertyNames: {pattern: "^P_(head|torso)_AIS[1-6]$"}
-    additionalProperties: {type: string}
-    x-allowed: "keys P_head_AIS<n> or P_torso_AIS<n>, n = 1..6, each naming a curve"
+    propertyNames:
+      pattern: "^P_(head|torso)_AIS[1-6]$"
+      x-allowed: "keys P_head_AIS<n> or P_torso_AIS<n>, n = 1..6"
+    additionalProperties: {type: string, x-allowed: a curve name}
+    x-allowed: "a mapping P_head_AIS<n> / P_torso_AIS<n> -> curve name"
   curves:
     description: The curves.
     type: array
