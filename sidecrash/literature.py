@@ -22,8 +22,7 @@ figures' legends and into ``results/literature_reference_marks.csv``.
 from __future__ import annotations
 
 import logging
-import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -35,6 +34,7 @@ import pandas as pd
 from .atomic import atomic_write_csv
 from .energy import translational_energy_kJ
 from .errors import InputError
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -57,26 +57,20 @@ log = logging.getLogger(__name__)
 #: Name of the bundled reference set (``sidecrash/data/<name>.yaml``).
 DEFAULT_REFERENCE_POINTS = "literature_reference_points"
 
+#: Schema of a reference-point file (``sidecrash/data/schemas/literature.schema.yaml``).
+REFERENCE_SCHEMA = schema.load_schema("literature")
+
 #: Schema version of a reference-point file.
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = REFERENCE_SCHEMA["properties"]["schema_version"]["const"]
 
 #: Quantities a reference risk may give: a region's risk or the joint risk of eq. 28.
-QUANTITIES = ("head", "torso", "joint")
+QUANTITIES = tuple(REFERENCE_SCHEMA["$defs"]["risk"]["properties"]["quantity"]["enum"])
 
 #: Figure panels per body region (Fig. 18 torso, Fig. 19 head) and their AIS levels.
 PANEL_LEVELS: Mapping[str, tuple[int, ...]] = {"head": (2, 3, 4), "torso": (3, 4)}
 
 #: Mark kinds.
-MARKS = ("point", "interval")
-
-#: Conversions of a cited predicate to E_SI, with their required keys.
-CONVERSIONS: Mapping[str, tuple[str, ...]] = {
-    "kinetic_energy": ("mass_kg", "speed_kmh"),
-    "delta_v_wdb": ("mass_kg", "delta_v_kmh"),
-}
-
-#: Optional conversion keys.
-CONVERSION_OPTIONAL = ("paper_E_SI_kJ", "note")
+MARKS = tuple(REFERENCE_SCHEMA["$defs"]["point"]["properties"]["mark"]["enum"])
 
 #: Relative tolerance between a computed E_SI and the paper's own value [-].
 PAPER_ENERGY_RTOL = 0.01
@@ -94,11 +88,6 @@ MARK_COLUMNS = (
     "conversion_method", "E_KB_star_low_kJ", "E_KB_star_high_kJ", "W_DB_low_kJ", "W_DB_high_kJ",
     "W_DB_fit_struck_mass_kg", "W_DB_fit_n", "extrapolated", "conversion", "paper_section", "quote",
 )
-
-_POINT_KEYS = ("id", "reference", "label", "what", "paper_section", "quote", "mark", "conversion", "risks")
-_RISK_KEYS = ("quantity", "ais_level", "risk", "risk_low", "risk_high", "panels")
-_TOP_KEYS = ("schema_version", "name", "description", "points")
-
 
 @dataclass(frozen=True)
 class ReferenceRisk:
@@ -178,103 +167,48 @@ def reference_points_path(name_or_path: str | Path) -> str:
 
 def _resolve(name_or_path: str | Path) -> Path:
     text = str(name_or_path)
-    if isinstance(name_or_path, str) and "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml")):
-        if text not in bundled_names():
-            raise InputError("reference points", text, "a bundled name (" + ", ".join(bundled_names())
-                             + ") or a YAML file")
-        return Path(str(resources.files("sidecrash").joinpath("data", f"{text}.yaml")))
-    path = Path(name_or_path)
-    if not path.is_file():
-        raise InputError("reference points", text, "an existing YAML file or a bundled name ("
-                         + ", ".join(bundled_names()) + ")")
+    by_name = (isinstance(name_or_path, str) and "/" not in text and "\\" not in text
+               and not text.endswith((".yaml", ".yml")))
+    path = Path(str(resources.files("sidecrash").joinpath("data", f"{text}.yaml"))) if by_name else Path(name_or_path)
+    if text not in bundled_names() if by_name else not path.is_file():
+        raise InputError("reference points", text, ("a bundled name (" if by_name else "an existing YAML file or a bundled name (")
+                         + ", ".join(bundled_names()) + (") or a YAML file" if by_name else ")"))
     return path
 
 
-def _text(where: str, value: Any) -> str:
-    if not isinstance(value, str) or not value.strip():
-        raise InputError(where, value, "a non-empty text")
+def _text(value: str) -> str:
+    """A text with its whitespace runs collapsed (the schema has checked it is non-empty)."""
     return " ".join(value.split())
 
 
-def _number(where: str, value: Any, minimum: float | None = None, maximum: float | None = None,
-            exclusive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(where, value, "a finite number")
-    x = float(value)
-    if minimum is not None and (x <= minimum if exclusive else x < minimum):
-        raise InputError(where, value, f"a number {'>' if exclusive else '>='} {minimum:g}")
-    if maximum is not None and x > maximum:
-        raise InputError(where, value, f"a number <= {maximum:g}")
-    return x
-
-
-def _keys(where: str, value: Any, allowed: Sequence[str], required: Sequence[str]) -> Mapping[str, Any]:
-    if not isinstance(value, Mapping):
-        raise InputError(where, value, "a mapping with the keys: " + ", ".join(allowed))
-    unknown = sorted(str(k) for k in set(value) - set(allowed))
-    if unknown:
-        raise InputError(f"{where}.{unknown[0]}", value[unknown[0]], "one of the keys: " + ", ".join(allowed))
-    missing = [k for k in required if k not in value]
-    if missing:
-        raise InputError(f"{where}.{missing[0]}", None, "a value (the key is required)")
-    return value
-
-
-def _conversion(where: str, value: Any) -> dict[str, Any]:
-    if not isinstance(value, Mapping) or value.get("method") not in CONVERSIONS:
-        raise InputError(f"{where}.method", value.get("method") if isinstance(value, Mapping) else value,
-                         "one of: " + ", ".join(CONVERSIONS))
-    method = value["method"]
-    required = CONVERSIONS[method]
-    spec = _keys(where, value, ("method", *required, *CONVERSION_OPTIONAL), ("method", *required))
-    out: dict[str, Any] = {"method": method, "mass_kg": _number(f"{where}.mass_kg", spec["mass_kg"], 0.0, exclusive=True)}
-    if method == "kinetic_energy":
-        out["speed_kmh"] = _number(f"{where}.speed_kmh", spec["speed_kmh"], 0.0, exclusive=True)
+def _conversion(where: str, spec: Mapping[str, Any]) -> dict[str, Any]:
+    """A checked conversion; the kinetic energy must reproduce the paper's own E_SI."""
+    out: dict[str, Any] = {"method": spec["method"], "mass_kg": float(spec["mass_kg"])}
+    if spec["method"] == "kinetic_energy":
+        out["speed_kmh"] = float(spec["speed_kmh"])
         energy = _kinetic_energy_kJ(out["mass_kg"], out["speed_kmh"])
         if "paper_E_SI_kJ" in spec:
-            paper = _number(f"{where}.paper_E_SI_kJ", spec["paper_E_SI_kJ"], 0.0, exclusive=True)
+            paper = float(spec["paper_E_SI_kJ"])
             if abs(energy - paper) > PAPER_ENERGY_RTOL * paper:
                 raise InputError(f"{where}.paper_E_SI_kJ", paper,
                                  f"the conversion's own value 0.5 m v^2 = {energy:.4g} kJ (within "
                                  f"{PAPER_ENERGY_RTOL:.0%})")
             out["paper_E_SI_kJ"] = paper
     else:
-        speeds = spec["delta_v_kmh"]
-        if not isinstance(speeds, (list, tuple)) or not 1 <= len(speeds) <= 2:
-            raise InputError(f"{where}.delta_v_kmh", speeds, "a list of one or two speed changes [km/h]")
-        out["delta_v_kmh"] = tuple(_number(f"{where}.delta_v_kmh[{k}]", v, 0.0, exclusive=True)
-                                   for k, v in enumerate(speeds))
-        if "paper_E_SI_kJ" in spec:
-            raise InputError(f"{where}.paper_E_SI_kJ", spec["paper_E_SI_kJ"],
-                             "no value for a delta_v_wdb conversion (E_SI comes from the study)")
+        out["delta_v_kmh"] = tuple(float(v) for v in spec["delta_v_kmh"])
     if "note" in spec:
-        out["note"] = _text(f"{where}.note", spec["note"])
+        out["note"] = _text(spec["note"])
     return out
 
 
-def _risk(where: str, value: Any) -> ReferenceRisk:
-    spec = _keys(where, value, _RISK_KEYS, ("quantity", "ais_level"))
-    quantity = spec["quantity"]
-    if quantity not in QUANTITIES:
-        raise InputError(f"{where}.quantity", quantity, "one of: " + ", ".join(QUANTITIES))
-    level = spec["ais_level"]
-    if isinstance(level, bool) or not isinstance(level, int) or not 1 <= level <= 6:
-        raise InputError(f"{where}.ais_level", level, "an integer 1..6")
-    if "risk" in spec:
-        if "risk_low" in spec or "risk_high" in spec:
-            raise InputError(f"{where}.risk", spec["risk"], "either risk or risk_low and risk_high, not both")
-        low = high = _number(f"{where}.risk", spec["risk"], 0.0, 1.0)
-    else:
-        if "risk_low" not in spec or "risk_high" not in spec:
-            raise InputError(where, dict(spec), "risk (a fraction 0..1) or both risk_low and risk_high")
-        low = _number(f"{where}.risk_low", spec["risk_low"], 0.0, 1.0)
-        high = _number(f"{where}.risk_high", spec["risk_high"], 0.0, 1.0)
-        if high < low:
-            raise InputError(f"{where}.risk_high", high, f"a number >= risk_low = {low:g}")
+def _risk(where: str, spec: Mapping[str, Any]) -> ReferenceRisk:
+    """A checked cited risk: a range in order, on the panels of its quantity and level."""
+    quantity, level = spec["quantity"], spec["ais_level"]
+    low = float(spec.get("risk", spec.get("risk_low")))
+    high = float(spec.get("risk", spec.get("risk_high")))
+    if high < low:
+        raise InputError(f"{where}.risk_high", high, f"a number >= risk_low = {low:g}")
     panels = spec.get("panels", [quantity])
-    if not isinstance(panels, (list, tuple)) or not panels or any(p not in PANEL_LEVELS for p in panels) \
-            or len(set(panels)) != len(panels):
-        raise InputError(f"{where}.panels", panels, "a non-empty list of distinct regions from: " + ", ".join(PANEL_LEVELS))
     if quantity != "joint" and list(panels) != [quantity]:
         raise InputError(f"{where}.panels", panels, f"[{quantity}] (a {quantity} risk belongs on the {quantity} figure)")
     for region in panels:
@@ -284,30 +218,22 @@ def _risk(where: str, value: Any) -> ReferenceRisk:
     return ReferenceRisk(quantity, int(level), low, high, tuple(panels))
 
 
-def _point(where: str, value: Any) -> ReferencePoint:
-    spec = _keys(where, value, _POINT_KEYS, _POINT_KEYS)
-    reference = spec["reference"]
-    if isinstance(reference, bool) or not isinstance(reference, int) or reference < 1:
-        raise InputError(f"{where}.reference", reference, "the number of the work in the paper's reference list (an integer >= 1)")
-    label = _text(f"{where}.label", spec["label"])
+def _point(where: str, spec: Mapping[str, Any]) -> ReferencePoint:
+    """A checked reference point: its label cites it and says it is not a measurement; a point
+    mark has one energy and one risk."""
+    reference, label, mark = spec["reference"], _text(spec["label"]), spec["mark"]
     if NOT_A_MEASUREMENT not in label or f"[{reference}]" not in label:
         raise InputError(f"{where}.label", label,
                          f"a legend text citing [{reference}] and saying '{NOT_A_MEASUREMENT}'")
-    mark = spec["mark"]
-    if mark not in MARKS:
-        raise InputError(f"{where}.mark", mark, "one of: " + ", ".join(MARKS))
     conversion = _conversion(f"{where}.conversion", spec["conversion"])
-    risks = spec["risks"]
-    if not isinstance(risks, list) or not risks:
-        raise InputError(f"{where}.risks", risks, "a non-empty list of cited risks")
-    parsed = tuple(_risk(f"{where}.risks[{k}]", r) for k, r in enumerate(risks))
+    parsed = tuple(_risk(f"{where}.risks[{k}]", r) for k, r in enumerate(spec["risks"]))
     n_energies = len(conversion.get("delta_v_kmh", (None,)))
     if mark == "point" and (n_energies != 1 or any(r.risk_low != r.risk_high for r in parsed)):
         raise InputError(f"{where}.mark", mark, "interval (the entry gives a range of energies or risks)")
     return ReferencePoint(
-        id=_text(f"{where}.id", spec["id"]), reference=int(reference), label=label,
-        what=_text(f"{where}.what", spec["what"]), paper_section=_text(f"{where}.paper_section", spec["paper_section"]),
-        quote=_text(f"{where}.quote", spec["quote"]), mark=mark, conversion=conversion, risks=parsed)
+        id=_text(spec["id"]), reference=int(reference), label=label, what=_text(spec["what"]),
+        paper_section=_text(spec["paper_section"]), quote=_text(spec["quote"]), mark=mark,
+        conversion=conversion, risks=parsed)
 
 
 def load_reference_points(name_or_path: str | Path = DEFAULT_REFERENCE_POINTS) -> ReferenceSet:
@@ -317,7 +243,8 @@ def load_reference_points(name_or_path: str | Path = DEFAULT_REFERENCE_POINTS) -
     ----------
     name_or_path : str or Path
         A bundled name (default ``literature_reference_points``:
-        ``sidecrash/data/literature_reference_points.yaml``) or a YAML file of the same schema.
+        ``sidecrash/data/literature_reference_points.yaml``) or a YAML file of the same schema
+        (``sidecrash/data/schemas/literature.schema.yaml``).
 
     Returns
     -------
@@ -333,18 +260,12 @@ def load_reference_points(name_or_path: str | Path = DEFAULT_REFERENCE_POINTS) -
     """
     path = _resolve(name_or_path)
     data = read_yaml_file(path, "reference points")
-    top = _keys(str(path), data, _TOP_KEYS, _TOP_KEYS)
-    if top["schema_version"] != SCHEMA_VERSION:
-        raise InputError(f"{path}: schema_version", top["schema_version"], str(SCHEMA_VERSION))
-    points = top["points"]
-    if not isinstance(points, list):
-        raise InputError(f"{path}: points", points, "a list of reference points")
-    parsed = tuple(_point(f"{path}: points[{k}]", p) for k, p in enumerate(points))
+    schema.validate(data, REFERENCE_SCHEMA, f"{path}:")
+    parsed = tuple(_point(f"{path}: points[{k}]", p) for k, p in enumerate(data["points"]))
     ids = [p.id for p in parsed]
     if len(set(ids)) != len(ids):
         raise InputError(f"{path}: points", ids, "unique ids")
-    return ReferenceSet(_text(f"{path}: name", top["name"]), _text(f"{path}: description", top["description"]),
-                        str(path), parsed)
+    return ReferenceSet(_text(data["name"]), _text(data["description"]), str(path), parsed)
 
 
 def check_config(value: Any) -> ReferenceSet | None:
