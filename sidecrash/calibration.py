@@ -33,6 +33,7 @@ from scipy.optimize import least_squares, minimize_scalar
 from .errors import InputError
 from .params import PARAMS_DIR, load_parameter_set
 from .scenario import Scenario
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -144,50 +145,46 @@ class CalibrationSpec:
         return next(t for t in self.targets if t.name == name)
 
 
-def _parameter(name: str, spec: Any, where: str) -> Parameter:
-    if not isinstance(spec, Mapping):
-        raise InputError(f"{where}.{name}", spec, "a mapping with initial, bounds, log, description")
-    bounds = spec.get("bounds")
-    if not (isinstance(bounds, list) and len(bounds) == 2 and all(isinstance(b, (int, float)) for b in bounds)
-            and bounds[0] < bounds[1]):
-        raise InputError(f"{where}.{name}.bounds", bounds, "[lower, upper] with lower < upper")
-    initial = spec.get("initial")
-    if not isinstance(initial, (int, float)) or not bounds[0] <= initial <= bounds[1]:
-        raise InputError(f"{where}.{name}.initial", initial, f"a number within the bounds {bounds}")
-    log = bool(spec.get("log", False))
-    if log and bounds[0] <= 0:
-        raise InputError(f"{where}.{name}.bounds", bounds, "positive bounds for a log-scaled parameter")
-    return Parameter(name, float(initial), float(bounds[0]), float(bounds[1]), log, str(spec.get("description", "")),
-                     bool(spec.get("fixed", False)))
+#: Schema of a calibration spec (``sidecrash/data/schemas/calibration.schema.yaml``).
+SPEC_SCHEMA = schema.load_schema("calibration")
+
+#: Defaults of a parameter's and a target's optional keys, from the schema.
+PARAMETER_DEFAULTS: dict[str, Any] = schema.defaults(SPEC_SCHEMA["$defs"]["parameter"])
+TARGET_DEFAULTS: dict[str, Any] = schema.defaults(SPEC_SCHEMA["$defs"]["target"])
 
 
-def _target(entry: Any, i: int, where: str) -> Target:
-    if not isinstance(entry, Mapping) or "name" not in entry:
-        raise InputError(f"{where}[{i}]", entry, "a mapping with name, source, expected/tolerance or range")
-    field_ = f"{where}[{entry['name']}]"
-    if "source" not in entry:
-        raise InputError(f"{field_}.source", None, "the source of the target (provenance)")
-    stage = entry.get("stage")
-    if stage not in ("structure", "occupant", "check"):
-        raise InputError(f"{field_}.stage", stage, "one of: structure, occupant, check")
+def _parameter(name: str, spec: Mapping[str, Any], where: str) -> Parameter:
+    """A fitted parameter; the schema has checked the keys, the bounds are checked here."""
+    spec = {**PARAMETER_DEFAULTS, **spec}
+    lower, upper = spec["bounds"]
+    if not lower < upper or (spec["log"] and lower <= 0):
+        raise InputError(f"{where}.{name}.bounds", spec["bounds"],
+                         "[lower, upper] with lower < upper (and lower > 0 for a log-scaled parameter)")
+    if not lower <= spec["initial"] <= upper:
+        raise InputError(f"{where}.{name}.initial", spec["initial"], f"a number within the bounds {spec['bounds']}")
+    return Parameter(name, float(spec["initial"]), float(lower), float(upper), spec["log"], spec["description"],
+                     spec["fixed"])
+
+
+def _target(entry: Mapping[str, Any], where: str) -> Target:
+    """A calibration target; the schema has checked the keys, the range order is checked here."""
+    entry = {**TARGET_DEFAULTS, **entry}
     if "expected" in entry:
-        exp, tol = entry["expected"], entry.get("tolerance")
-        if not isinstance(exp, (int, float)) or not isinstance(tol, (int, float)) or tol <= 0:
-            raise InputError(f"{field_}.tolerance", tol, "a number > 0 beside a numeric expected value")
         lo = hi = None
-        exp, tol = float(exp), float(tol)
+        exp, tol = float(entry["expected"]), float(entry["tolerance"])
     else:
-        rng = entry.get("range")
-        if not (isinstance(rng, list) and len(rng) == 2 and rng[0] < rng[1]):
-            raise InputError(f"{field_}.range", rng, "[low, high] with low < high, or expected and tolerance")
+        if not entry["range"][0] < entry["range"][1]:
+            raise InputError(f"{where}[{entry['name']}].range", entry["range"],
+                             "[low, high] with low < high, or expected and tolerance")
         exp = tol = None
-        lo, hi = float(rng[0]), float(rng[1])
-    return Target(str(entry["name"]), str(entry.get("description", "")), str(entry["source"]), exp, tol, lo, hi,
-                  float(entry.get("weight", 0.0)), bool(entry.get("required", False)), stage)
+        lo, hi = float(entry["range"][0]), float(entry["range"][1])
+    return Target(str(entry["name"]), entry["description"], entry["source"], exp, tol, lo, hi,
+                  float(entry["weight"]), entry["required"], entry["stage"])
 
 
 def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
-    """Load a calibration spec by name (``sidecrash/data/calibration/<name>.yaml``) or path."""
+    """Load a calibration spec by name (``sidecrash/data/calibration/<name>.yaml``) or path,
+    checked against :data:`SPEC_SCHEMA` (a violation is named ``<file>: <key>``)."""
     path = Path(name_or_path)
     if not path.suffix:
         path = CALIBRATION_DIR / f"{name_or_path}.yaml"
@@ -195,16 +192,7 @@ def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
             names = sorted(p.stem for p in CALIBRATION_DIR.glob("*.yaml") if not p.stem.endswith("-prior"))
             raise InputError("spec", str(name_or_path), "a calibration spec file or one of: " + ", ".join(names))
     data = read_yaml_file(path, "spec")
-    keys = {"prior", "output", "probes", "side_zones", "front_zone_factors", "structure_parameters",
-            "occupant_parameters", "targets"}
-    if not isinstance(data, Mapping):
-        raise InputError(str(path), data, "a YAML mapping")
-    for key in data:
-        if key not in keys:
-            raise InputError(f"{path.name}.{key}", data[key], "one of the keys: " + ", ".join(sorted(keys)))
-    for key in keys:
-        if key not in data:
-            raise InputError(f"{path.name}.{key}", None, "a value (missing)")
+    schema.validate(data, SPEC_SCHEMA, f"{path.name}:")
     prior = str(data["prior"])
     prior_path = path.parent / f"{prior}.yaml"
     return CalibrationSpec(
@@ -216,7 +204,7 @@ def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
         front_zone_factors={k: float(v) for k, v in data["front_zone_factors"].items()},
         structure=[_parameter(k, v, "structure_parameters") for k, v in data["structure_parameters"].items()],
         occupant=[_parameter(k, v, "occupant_parameters") for k, v in data["occupant_parameters"].items()],
-        targets=[_target(t, i, "targets") for i, t in enumerate(data["targets"])],
+        targets=[_target(t, "targets") for t in data["targets"]],
     )
 
 

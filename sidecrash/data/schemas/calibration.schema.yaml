@@ -70,14 +70,18 @@ $defs:
       expected: {description: "Expected value (with tolerance).", type: number}
       tolerance: {description: "Allowed deviation from expected.", type: number, exclusiveMinimum: 0, x-allowed: a number > 0 beside a numeric expected value}
       range:
-        description: "[low, high] accepted range (instead of expected and tolerance)."
+        description: "[low, high] accepted range (instead of expected and tolerance); .inf or -.inf for an open end."
         type: array
         minItems: 2
         maxItems: 2
-        items: {type: number}
+        items:
+          anyOf: [{type: number}, {enum: [.inf, -.inf]}]
+          x-allowed: a finite number, or .inf / -.inf for an open end
         x-allowed: "[low, high] with low < high, or expected and tolerance"
       weight: {description: "Weight in the fit cost [-].", type: number, minimum: 0, default: 0.0}
       required: {description: "Whether the fit must meet it.", type: boolean, default: false}
-    oneOf:
-      - {required: [expected, tolerance], not: {required: [range]}}
-      - {required: [range], not: {anyOf: [{required: [expected]}, {required: [tolerance]}]}}
+    allOf:
+      - oneOf:
+          - {required: [expected, tolerance], not: {required: [range]}}
+          - {required: [range], not: {anyOf: [{required: [expected]}, {required: [tolerance]}]}}
+        x-allowed: expected with a tolerance > 0, or a range [low, high]
