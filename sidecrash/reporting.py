@@ -25,6 +25,7 @@ import pandas as pd
 from .atomic import atomic_write_csv, atomic_write_text
 from .columns import ok_rows
 from .errors import InputError
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -71,10 +72,10 @@ COMPARE_POINTS = 101
 
 
 def load_statements(path: str | Path | None = None) -> dict[str, Any]:
-    """The paper's statements (:data:`STATEMENTS_FILE` or another file of its schema)."""
+    """The paper's statements (:data:`STATEMENTS_FILE` or another file of its schema,
+    ``sidecrash/data/schemas/paper_statements.schema.yaml``)."""
     data = read_yaml_file(Path(path) if path is not None else STATEMENTS_FILE, "statements")
-    if not isinstance(data, Mapping) or not isinstance(data.get("statements"), list):
-        raise InputError("statements", str(path or STATEMENTS_FILE), "a mapping with a statements list")
+    schema.validate(data, "paper_statements", "statements")
     return dict(data)
 
 

@@ -29,6 +29,7 @@ from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
 from .simulation import simulate
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "load_published", "model_quantities",
@@ -62,10 +63,10 @@ QUANTITIES = {
 
 
 def load_published(path: str | Path | None = None) -> dict[str, Any]:
-    """The published side-test and field figures (a YAML data file; default: the bundled one)."""
+    """The published side-test and field figures (a YAML data file of the schema
+    ``sidecrash/data/schemas/sidetests.schema.yaml``; default: the bundled one)."""
     data = read_yaml_file(Path(path) if path is not None else PUBLISHED_FILE, "side_tests.published")
-    if not isinstance(data, Mapping) or not isinstance(data.get("tests"), Mapping):
-        raise InputError("side_tests.published", str(path), "a YAML file with sections tests and field")
+    schema.validate(data, "sidetests", "side_tests.published")
     return dict(data)
 
 

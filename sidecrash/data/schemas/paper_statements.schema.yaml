@@ -8,6 +8,10 @@ required: [statements]
 x-allowed: a mapping with a statements list
 properties:
   docs: {description: "Document that explains the misses.", type: string}
+  validation_reasons:
+    description: One-line reason for each calibration validation target that can miss, by target name.
+    type: object
+    additionalProperties: {type: string, minLength: 1}
   statements:
     description: The statements, in report order.
     type: array
@@ -16,6 +20,8 @@ properties:
       type: object
       additionalProperties: false
       required: [id, group, statement, source, paper, reason]
+      dependentRequired:
+        curve: [energy_kJ, expected_percent, tolerance_percent]
       properties:
         id: {description: "Identifier (the comparison's row).", type: string, pattern: "^[A-Za-z0-9_]+$"}
         group: {description: "Figure or table it belongs to.", type: string, minLength: 1}
@@ -24,7 +30,13 @@ properties:
         paper: {description: "The statement as a checkable rule.", type: string, minLength: 1}
         reason: {description: "One-line reason for a miss.", type: string, minLength: 1}
         anchor: {description: "Section anchor in docs.", type: string}
-        curve: {description: "Risk curve compared (region and level).", type: [string, object, array]}
+        curve:
+          description: "Risk curve compared: [body region, AIS level]."
+          type: array
+          prefixItems: [{enum: [head, torso]}, {type: integer, minimum: 1, maximum: 6}]
+          minItems: 2
+          maxItems: 2
+        energy_kJ: {description: "Side impact energy E_SI at which the curve is read [kJ].", type: number, exclusiveMinimum: 0}
         range:
           description: Accepted range [%].
           type: array
