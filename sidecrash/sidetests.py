@@ -8,8 +8,9 @@ why), so :func:`side_test_comparison` also runs every test with the stand-in fac
 twice as stiff and flags each quantity that moves by more than :data:`FACE_SENSITIVE_PCT`:
 those depend on the stand-in and say little about the model.
 
-The published figures, with their sources, are data (``sidecrash/data/sidetests/published.yaml``,
-quoted from ``../shared/reference/side-impact-field-data.md``). Field injury risks are drawn
+The published figures, with their sources, are data (``sidecrash/data/sidetests/published.yaml``;
+sources by key in ``docs/references.md``: FMVSS214, crashvlm, IIHS-SMASH, IIHS-tables, NASS-side,
+Chudnovsky2016). Field injury risks are drawn
 beside the model's joint risk versus Delta-V by :func:`plot_field_risk`, labelled as field
 data, never used as calibration targets.
 """

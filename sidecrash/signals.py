@@ -84,8 +84,8 @@ UNIFORM_SAMPLING_RTOL = 1.0e-3
 #: Smallest number of samples the filter accepts [-] (the recursion needs two past values).
 _MIN_SAMPLES = 3
 
-#: Default CFC per channel type (SAE J211-1 / FMVSS 214 practice; see the reference file
-#: ``crash-test-data-formats.md`` sect. 3.3).  Read-only: pass overrides to :func:`cfc_for`.
+#: Default CFC per channel type (SAE J211-1 / FMVSS 214 practice, docs/references.md keys SAEJ211
+#: and FMVSS214).  Read-only: pass overrides to :func:`cfc_for`.
 #:
 #: ``head_acceleration``            1000  (HIC15 / HIC36)
 #: ``rib_deflection``               180   (ES-2re rib displacement)

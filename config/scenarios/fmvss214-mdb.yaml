@@ -1,7 +1,6 @@
 # US NCAP / FMVSS 214 side MDB test: the 1368 kg moving deformable barrier at 62 km/h (38.5 mph),
 # wheels crabbed 27 degrees, into the standing car's driver (left) side; ES-2re in the driver seat.
-# Source: the widely published test procedure figures (../shared/reference/side-impact-field-data.md,
-# section 2). The barrier's face is a STAND-IN (parameter set fmvss214-mdb).
+# Source: the widely published test procedure figures (docs/references.md, key FMVSS214). The barrier's face is a STAND-IN (parameter set fmvss214-mdb).
 # ASSUMPTION: the regulation's alignment of the barrier face on the car was not at hand; the face
 # centre is put on the middle of the struck side (impact.offset_m = 0).
 # Run: sidecrash simulate config/scenarios/fmvss214-mdb.yaml --out results/fmvss214-mdb

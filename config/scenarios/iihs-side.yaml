@@ -1,6 +1,6 @@
 # IIHS side test (original protocol, used until 2020): the 1500 kg barrier at 50 km/h,
 # perpendicular to the standing car's driver (left) side.
-# Source: IIHS data tables (../shared/reference/side-impact-field-data.md, section 2). The barrier's
+# Source: IIHS data tables (docs/references.md, key IIHS-tables). The barrier's
 # face is a STAND-IN (parameter set iihs-side-mdb).
 # ASSUMPTION: the protocol's alignment of the barrier on the car was not at hand; the face centre
 # is put on the middle of the struck side (impact.offset_m = 0).

@@ -11,7 +11,7 @@
 #   label          legend text; must say that the mark is not a measurement
 #   what           what the cited work computed (free text)
 #   paper_section  where the paper quotes it
-#   quote          the paper's statement, verbatim (text of ../shared/paper/, sect. 4)
+#   quote          the paper's statement, verbatim (Prochowski2022, sect. 4)
 #   mark           point (one E_SI) | interval (an E_SI range and a risk range, drawn as a box)
 #   conversion     how the cited predicate becomes a side impact energy E_SI [kJ]:
 #                    kinetic_energy  E_SI = 0.5 m v^2 with mass_kg [kg], speed_kmh [km/h]; the

@@ -1,4 +1,4 @@
-# Numeric statements of the paper (../shared/paper, sects. 2.3-4) checked against the study by
+# Numeric statements of the paper (Prochowski2022 in docs/references.md, sects. 2.3-4) checked against the study by
 # sidecrash.reporting.paper_vs_model. The model's values are computed from the results; this
 # file holds only what the paper says, the tolerance used, and the one-line reason for a miss
 # (with the section of docs/calibration.md that explains it). No model number is typed here.

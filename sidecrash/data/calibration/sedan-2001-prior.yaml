@@ -93,15 +93,15 @@ provenance:
   vehicles.*.mass_kg: >-
     striking: published, the paper's example collision (1532 kg); struck: estimated, Honda Accord
     2001 curb mass 1356 kg (published) plus dummy and instruments, test mass about 1.5-1.6 t
-    (../shared/reference/tyre-and-vehicle-data.md)
-  vehicles.*.yaw_inertia_kg_m2: estimated, Izz ~ m a b for the Accord, 2650 +- 300 kg m^2 (reference file)
+    (published Honda Accord 2001-2002 specifications; estimate)
+  vehicles.*.yaw_inertia_kg_m2: estimated, Izz ~ m a b for the Accord, 2650 +- 300 kg m^2 (estimate from the published mass and axle positions)
   vehicles.*.length_m: published, Honda Accord 2001-2002 length 4.811 m
   vehicles.*.width_m: published, Honda Accord 2001-2002 width 1.786 m
   vehicles.*.wheelbase_m: published, Honda Accord 2001-2002 wheelbase 2.715 m (106.9 in)
   vehicles.*.front_overhang_m: computed, length minus wheelbase split 0.96 m front / 1.136 m rear (estimated split)
-  vehicles.*.track_m: estimated, about 1.55 m (reference file)
-  vehicles.*.cg_to_front_axle_m: estimated, about 1.06 m, front/rear load about 61/39 (reference file)
-  vehicles.*.tyre: published, TMeasy passenger-car set after Project Chrono GuessPassCar70Par (reference file)
+  vehicles.*.track_m: estimated, about 1.55 m (class-typical value)
+  vehicles.*.cg_to_front_axle_m: estimated, about 1.06 m, front/rear load about 61/39 (class-typical value)
+  vehicles.*.tyre: published, TMeasy passenger-car set after Project Chrono GuessPassCar70Par (docs/references.md, key Rill2011)
   vehicles.*.contact_edge: model choice, the striking car deforms at its front, the struck car at its side
   vehicles.*.crush_limit_m: >-
     estimated, crushable depth behind the contact edge: striking front to the engine block and

@@ -4,7 +4,7 @@
 # 2.3, the measurable and computable parameters come from published data (the prior file),
 # and the estimated ones (side-zone and front-zone characteristics, dummy-to-door stiffness)
 # are fitted to the paper's statements about its own results. Sources of the targets:
-# ../shared/reference/tyre-and-vehicle-data.md, which quotes the paper's text.
+# the paper's text (docs/references.md, key Prochowski2022), section named per target.
 prior: sedan-2001-prior          # parameter set with the initial values (this folder)
 output: sedan-2001               # name of the fitted set written to sidecrash/data/params/
 
@@ -86,8 +86,8 @@ targets:
     stage: structure
   # Not required: with E_SI = 72 kJ the struck car's kinetic-energy gain is fixed near 34 kJ by
   # momentum (common velocity 6.7 m/s at t_END), so W_DB is about 38-40 kJ; B3 = 18 kJ with
-  # B3 = 1.15 B4 and B5 = 9.5 kJ would need W_DB >= 43 kJ (../shared/reference/paper-notes.md,
-  # item 3). The fit keeps the ratios and E_SI and lets this absolute value give.
+  # B3 = 1.15 B4 and B5 = 9.5 kJ would need W_DB >= 43 kJ (the paper's sect. 3
+  # numbers disagree; docs/calibration.md). The fit keeps the ratios and E_SI and lets this absolute value give.
   - name: W_DB_B3_example_kJ
     description: "front-door (B3) deformation work in the example"
     source: "paper sect. 3, Fig. 16 text ('18 kJ ... front door')"

@@ -17,6 +17,6 @@ vehicles:
     yaw_inertia_kg_m2: 2366.0
     tyre: null
 provenance:
-  vehicles.striking.mass_kg: 'published: FMVSS 214 / US NCAP side MDB, 1368 kg (3015 lb) (widely published test procedure figure; ../shared/reference/side-impact-field-data.md, section 2)'
+  vehicles.striking.mass_kg: 'published: FMVSS 214 / US NCAP side MDB, 1368 kg (3015 lb) (widely published test procedure figure; docs/references.md, key FMVSS214)'
   vehicles.striking.yaw_inertia_kg_m2: 'estimated, STAND-IN: the barrier''s yaw inertia was not at hand; sedan-2001''s 2650 kg m^2 scaled by the mass ratio 1368/1532'
   vehicles.striking.tyre: 'model choice: no tyre forces; the barrier''s free-rolling wheels, crabbed along its direction of travel, carry no significant force during the 0.1 s impact'

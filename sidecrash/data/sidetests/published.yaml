@@ -1,6 +1,6 @@
 # Published side-test and field figures beside which sidecrash.sidetests puts the model.
-# Every value as its source gives it; none is measured here. Sources and caveats:
-# ../shared/reference/side-impact-field-data.md (sections 2-4), which quotes them.
+# Every value as its source gives it; none is measured here. Sources (keys of docs/references.md):
+# FMVSS214, crashvlm, IIHS-SMASH, IIHS-tables, NASS-side, Chudnovsky2016; each figure names its own.
 tests:
   fmvss214-mdb:
     description: US NCAP / FMVSS 214 side MDB tests (1368 kg barrier, 62 km/h, crabbed 27 degrees)

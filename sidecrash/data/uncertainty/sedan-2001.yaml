@@ -67,7 +67,7 @@ inputs:
     parameters: {low: 0.8, high: 1.0}
     mode: set
     targets: [scenario.road.friction]
-    source: "dry asphalt-concrete peak friction about 0.8-1.0 (../shared/reference/tyre-and-vehicle-data.md)"
+    source: "dry asphalt-concrete peak friction about 0.8-1.0 (a commonly quoted range; no single source at hand)"
   - name: impact_offset_m
     distribution: truncnormal
     parameters: {mean: 0.0, sd: 0.2, low: -0.6, high: 0.6}
