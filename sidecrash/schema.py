@@ -246,7 +246,8 @@ def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) 
     if where.endswith(":"):
         field = f"{where} {dotted}" if dotted else where[:-1]
     else:
-        field = (where + ("" if dotted.startswith("[") or not where else ".") + dotted) or "document"
+        joint = "." if where and dotted and not dotted.startswith("[") else ""
+        field = f"{where}{joint}{dotted}" or "document"
     raise InputError(field, found.value, found.allowed)
 
 
