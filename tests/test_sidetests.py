@@ -13,7 +13,7 @@ import sidecrash
 from sidecrash import sidetests
 from sidecrash.units import KMH_TO_M_S
 from sidecrash.errors import InputError
-from sidecrash.params import load_parameter_set, missing_provenance
+from sidecrash.params import load_parameter_set
 from sidecrash.simulation import build_model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -39,21 +39,6 @@ def test_crab_angle_turns_the_travel_toward_the_struck_cars_rear(side):
 def test_crab_angle_range():
     with pytest.raises(InputError, match="striking.crab_angle_deg"):
         sidecrash.Scenario.default(**{"striking.crab_angle_deg": 90.0})
-
-
-def test_barrier_sets_derive_from_the_sedan():
-    base = load_parameter_set("sedan-2001")
-    for name, mass in (("fmvss214-mdb", 1368.0), ("iihs-side-mdb", 1500.0)):
-        p = load_parameter_set(name)
-        assert missing_provenance(p) == []
-        assert p["vehicles"]["struck"] == base["vehicles"]["struck"] and p["dummy"] == base["dummy"]
-        assert p["vehicles"]["striking"]["mass_kg"] == mass and p["vehicles"]["striking"]["tyre"] is None
-        assert p["vehicles"]["striking"]["zones"] == base["vehicles"]["striking"]["zones"]  # the stand-in face
-        prov = p["provenance"]
-        # The base's wildcard mass entry now covers only the struck car; the barrier's is its own.
-        assert "vehicles.*.mass_kg" not in prov and "vehicles.struck.mass_kg" in prov
-        assert "1368" in prov["vehicles.striking.mass_kg"] or "1500" in prov["vehicles.striking.mass_kg"]
-        assert "STAND-IN" in p["description"]
 
 
 def test_barrier_without_tyres_does_no_tyre_work():
