@@ -40,6 +40,7 @@ from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
 from . import schema
+from .studyconfig import SCHEMA_PATH
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -50,19 +51,13 @@ __all__ = [
     "plot_risk_bands", "plot_sensitivity", "plot_sufficiency",
 ]
 
-#: Folder of the bundled input-uncertainty files and their schema.
+#: Folder of the bundled input-uncertainty files (their schema:
+#: ``sidecrash/data/schemas/uncertainty.schema.yaml``).
 UNCERTAINTY_DIR = Path(__file__).resolve().parent / "data" / "uncertainty"
 
-#: Defaults of the ``uncertainty`` configuration section (the same as the workflow schema's).
-DEFAULT_UNCERTAINTY: dict[str, Any] = {
-    "inputs": "sedan-2001",
-    "seed": 20261216,
-    "sensitivity": {"n_base": 64, "condition": {"striking.speed_kmh": 48.0}, "bootstrap": 200,
-                    "confidence_level": 0.95},
-    "bands": {"n_draws": 48, "striking_speed_kmh": [30.0, 36.0, 42.0, 48.0, 54.0, 60.0],
-              "struck_mass_kg": [1000.0, 1500.0, 2250.0, 3500.0]},
-    "chunk_size": 64,
-}
+#: Defaults of the ``uncertainty`` configuration section: the workflow config schema's
+#: (``workflow/schemas/config.schema.yaml``), stated there once.
+DEFAULT_UNCERTAINTY: dict[str, Any] = schema.defaults(SCHEMA_PATH)["uncertainty"]
 
 #: Outputs whose Sobol indices are computed (summary names).
 SENSITIVITY_OUTPUTS = ("E_SI_kJ", "W_DB_kJ", "HIC36", "rib_deflection_mm", "P_torso_AIS3", "P_head_AIS3",

@@ -3,7 +3,8 @@
 # These are values that the paper CITES in its sect. 4 "Discussion" from two other works; they
 # are NOT measurements and NOT crash tests. They are drawn as cited reference marks (their own
 # marker and legend text) beside the study's scenarios and any configured crash tests.
-# Read and validated by sidecrash.literature (load_reference_points, place_reference_points).
+# Read and validated by sidecrash.literature (load_reference_points, place_reference_points);
+# schema: sidecrash/data/schemas/literature.schema.yaml.
 #
 # Schema of one entry of `points`:
 #   id             unique identifier

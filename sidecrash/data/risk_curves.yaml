@@ -1,6 +1,7 @@
 # Injury risk curves: probability of an AIS n+ injury as a function of one dummy measurement.
 #
-# The curves are data, read and validated by sidecrash.injury (load_curves / curves / risk).
+# The curves are data, read and validated by sidecrash.injurycurves (load_curves / curves; schema
+# sidecrash/data/schemas/risk_curves.schema.yaml) and evaluated by sidecrash.injury (risk).
 # A user can add another file with the same schema (`sidecrash injury --curves FILE`); every
 # curve name must be unique across the files in use.
 #

@@ -1,5 +1,5 @@
 # Input uncertainty of the sedan-2001 study: what is not known, as distributions.
-# Read by sidecrash.uncertainty (schema: sidecrash/data/uncertainty/schema.yaml).
+# Read by sidecrash.uncertainty (schema: sidecrash/data/schemas/uncertainty.schema.yaml).
 # Each input: its distribution (uniform: low, high; normal: mean, sd; truncnormal: mean, sd, low,
 # high; lognormal: median, sigma of ln), the values it acts on (targets: dotted paths in the
 # parameter set, `params.` prefix, list entries by name or * for all, or scenario keys,
