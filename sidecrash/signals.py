@@ -23,8 +23,10 @@ one.  This is the same "inverted mirror" pre-start that NHTSA's own Butterworth 
 (NHTSA-Tools ``src/lib/bwfilt_s.for``).  It keeps the value and slope continuous at the joint,
 so a constant or a ramp passes through without a transient.  The recursion is additionally
 started in its steady state for the first padded sample, and the padding is removed from the
-result.  The padding length is a parameter; ``pad_s=0`` switches it off (steady-state start
-only).
+result: exactly what :func:`scipy.signal.filtfilt` does with ``padtype="odd"`` (its odd extension
+is the inverted mirror, each pass starts from ``lfilter_zi`` times its first sample), which
+:func:`cfc_filter` calls.  The padding length is a parameter; ``pad_s=0`` switches it off
+(steady-state start only).
 
 The filter needs uniform sampling: :func:`sampling_interval_s` checks it and raises
 :class:`~sidecrash.errors.InputError` otherwise.
