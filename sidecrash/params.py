@@ -38,7 +38,7 @@ def available_parameter_sets() -> list[str]:
 
 
 
-def _read_yaml(path: Path, field: str) -> dict[str, Any]:
+def _read_cached(path: Path, field: str) -> dict[str, Any]:
     """The parsed file, read once per version of the file (keyed by its resolved path, size and
     modification time) and returned as a deep copy, so callers may change it."""
     try:
@@ -83,12 +83,12 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
     text = str(name_or_path)
     path = Path(text)
     if path.suffix in {".yaml", ".yml"} or path.exists():
-        data = _read_yaml(path, "params")
+        data = _read_cached(path, "params")
     else:
         names = available_parameter_sets()
         if text not in names:
             raise InputError("params", text, "a parameter-set file or one of: " + ", ".join(names))
-        data = _read_yaml(PARAMS_DIR / f"{text}.yaml", "params")
+        data = _read_cached(PARAMS_DIR / f"{text}.yaml", "params")
     data.setdefault("name", path.stem)
     if "base" in data:
         data = _with_base(data)
