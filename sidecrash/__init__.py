@@ -1,6 +1,6 @@
 """sidecrash: front-to-side (T-bone) collision, occupant and injury-risk study pipeline.
 
-The model follows the paper in ../shared/paper: a planar two-vehicle collision with zone-wise crush forces,
+The model follows the paper (Prochowski2022 in docs/references.md): a planar two-vehicle collision with zone-wise crush forces,
 TMeasy tyres and a spring-damper dummy (see ``docs/model.md`` and ``docs/glossary.md``).
 """
 from __future__ import annotations
