@@ -262,9 +262,7 @@ def load_reference_points(name_or_path: str | Path = DEFAULT_REFERENCE_POINTS) -
     data = read_yaml_file(path, "reference points")
     schema.validate(data, REFERENCE_SCHEMA, f"{path}:")
     parsed = tuple(_point(f"{path}: points[{k}]", p) for k, p in enumerate(data["points"]))
-    ids = [p.id for p in parsed]
-    if len(set(ids)) != len(ids):
-        raise InputError(f"{path}: points", ids, "unique ids")
+    schema.require_unique(f"{path}: points", [p.id for p in parsed], "unique ids")
     return ReferenceSet(_text(data["name"]), _text(data["description"]), str(path), parsed)
 
 

@@ -30,7 +30,7 @@ from .errors import InputError, excerpt
 
 __all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
            "dotted_path",
-           "with_defaults", "defaults", "require_keys", "finite_number"]
+           "with_defaults", "defaults", "require_keys", "require_unique", "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
 SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
@@ -321,6 +321,13 @@ def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequenc
     if missing:
         raise InputError(f"{section}.{missing[0]}", None, "a value (the key is required)")
     return dict(config)
+
+
+def require_unique(name: str, values: Sequence[Any], allowed: str) -> None:
+    """One :class:`InputError` naming ``name`` (showing ``values``) when a value repeats: a rule
+    across list entries (unique names) that ``uniqueItems`` cannot say of one key of each entry."""
+    if len(set(values)) != len(values):
+        raise InputError(name, list(values), allowed)
 
 
 def finite_number(name: str, value: Any, *, positive: bool = False, unit: str = "") -> float:

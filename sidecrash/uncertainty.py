@@ -121,9 +121,7 @@ def load_inputs(name_or_path: str | Path = "sedan-2001") -> InputSet:
         if any(not par[lo] < par[hi] for lo, hi in zip(order, order[1:])):
             raise InputError(f"uncertainty.inputs.inputs[{k}].parameters", par, " < ".join(order))
         inputs.append(UncertainInput(entry["name"], dist, dict(par), entry["mode"], tuple(entry["targets"]), entry["source"]))
-    names = [i.name for i in inputs]
-    if len(set(names)) != len(names):
-        raise InputError("uncertainty.inputs.inputs", names, "unique input names")
+    schema.require_unique("uncertainty.inputs.inputs", [i.name for i in inputs], "unique input names")
     return InputSet(data["name"], data["params"], tuple(inputs))
 
 

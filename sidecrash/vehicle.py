@@ -318,8 +318,7 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
 
     zones = tuple(_zone_from_params(z, f"{field}.zones", edge) for z in spec["zones"])
     names = [z.name for z in zones]
-    if len(set(names)) != len(names):
-        raise InputError(f"{field}.zones", names, "unique zone names")
+    schema.require_unique(f"{field}.zones", names, "unique zone names")
     _check_tiling(zones, outline, edge, f"{field}.zones")
     compartment = spec.get("compartment_zones", names)
     if any(z not in names for z in compartment):

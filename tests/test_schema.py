@@ -158,6 +158,13 @@ def test_require_keys():
         assert (info.value.field, info.value.allowed) == (field, allowed)
 
 
+def test_require_unique():
+    schema.require_unique("names", ["a", "b"], "unique names")
+    with pytest.raises(InputError) as info:
+        schema.require_unique("names", ("a", "b", "a"), "unique names")
+    assert (info.value.field, info.value.value, info.value.allowed) == ("names", ["a", "b", "a"], "unique names")
+
+
 def test_finite_number():
     assert schema.finite_number("x", 2) == 2.0 and isinstance(schema.finite_number("x", np.int64(2)), float)
     assert schema.finite_number("x", np.float64(0.5), positive=True) == 0.5
