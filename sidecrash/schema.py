@@ -1,9 +1,11 @@
 """One validator for every input document: a JSON schema (2020-12, kept as YAML), the first
 violation turned into one :class:`~sidecrash.errors.InputError`.
 
-The bundled data files (parameter sets, tyres, risk curves, literature points, calibration
-specs, side tests, uncertainty inputs) have their schemas in ``sidecrash/data/schemas/``,
-loaded by name with :func:`load_schema`; the study configuration has its schema in the
+The bundled data files (parameter sets ``params``, tyres ``tyre``, risk curves ``risk_curves``,
+literature points ``literature``, calibration specs ``calibration``, side-test figures
+``sidetests``, paper statements ``paper_statements``, uncertainty inputs ``uncertainty``) and the
+scenario documents (``scenario``) have their schemas in ``sidecrash/data/schemas/``, loaded by
+name with :func:`load_schema`; the study configuration has its schema in the
 workflow (``workflow/schemas/config.schema.yaml``), applied by
 :func:`sidecrash.studyconfig.apply_schema` through :func:`validate` too.
 
