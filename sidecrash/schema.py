@@ -1,9 +1,11 @@
 """One validator for every input document: a JSON schema (2020-12, kept as YAML), the first
 violation turned into one :class:`~sidecrash.errors.InputError`.
 
-The bundled data files (parameter sets, tyres, risk curves, literature points, calibration
-specs, side tests, uncertainty inputs) have their schemas in ``sidecrash/data/schemas/``,
-loaded by name with :func:`load_schema`; the study configuration has its schema in the
+The bundled data files (parameter sets ``params``, tyres ``tyre``, risk curves ``risk_curves``,
+literature points ``literature``, calibration specs ``calibration``, side-test figures
+``sidetests``, paper statements ``paper_statements``, uncertainty inputs ``uncertainty``) and the
+scenario documents (``scenario``) have their schemas in ``sidecrash/data/schemas/``, loaded by
+name with :func:`load_schema`; the study configuration has its schema in the
 workflow (``workflow/schemas/config.schema.yaml``), applied by
 :func:`sidecrash.studyconfig.apply_schema` through :func:`validate` too.
 
@@ -22,12 +24,15 @@ import functools
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
+
+import numpy as np
 
 from .errors import InputError, excerpt
 
-__all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "with_defaults", "defaults", "require_keys",
-           "finite_number"]
+__all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
+           "dotted_path",
+           "with_defaults", "defaults", "require_keys", "require_unique", "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
 SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
@@ -177,6 +182,44 @@ def _first_error(validator: Any, instance: Any) -> Any:
     return jsonschema.exceptions.best_match(validator.iter_errors(instance))
 
 
+class Violation(NamedTuple):
+    """The first violation of a schema: where (keys and list indices from the document's top),
+    the offending value and what is allowed, in the project's wording."""
+
+    path: tuple[str | int, ...]
+    value: Any
+    allowed: str
+
+
+def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violation | None:
+    """The first violation of ``schema`` by ``instance`` (None when it is valid).
+
+    For a loader that names the offending value its own way (a file and line, a list entry by
+    its name); :func:`validate` is the usual caller. A missing required key is named by itself
+    (value ``None``), an unknown one likewise, and a key refused by ``propertyNames``.
+    """
+    if not isinstance(schema, Mapping):
+        schema = load_schema(schema)
+    error = _first_error(_validator_class()(schema), instance)
+    if error is None:
+        return None
+    path: list[str | int] = list(error.absolute_path)
+    value = error.instance
+    if "propertyNames" in error.absolute_schema_path:
+        path.append(str(value))  # the offending key names itself
+    elif error.validator == "required":
+        missing = [k for k in error.validator_value if not (isinstance(value, Mapping) and k in value)]
+        path.append(missing[0] if missing else "")
+        value = None
+    elif error.validator in {"additionalProperties", "unevaluatedProperties"} and isinstance(value, Mapping):
+        known = set((error.schema.get("properties") or {}).keys())
+        unknown = sorted((k for k in value if k not in known), key=str)
+        if unknown:
+            path.append(str(unknown[0]))
+            value = error.instance[unknown[0]]
+    return Violation(tuple(path), value, _allowed(error))
+
+
 def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) -> None:
     """Check ``instance`` against ``schema``; the first violation is one :class:`InputError`.
 
@@ -188,7 +231,9 @@ def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) 
         A bundled schema's name, a schema file or the schema itself.
     where : str
         What the document is (``"params sedan-2001"``, ``"uncertainty.inputs"``): the field of
-        the message is ``where.dotted.path`` of the offending value.
+        the message is ``where.dotted.path`` of the offending value (list indices in brackets,
+        ``where.points[0].label``). A ``where`` ending in a
+        colon names a file: the field is then ``where path`` (``bad.yaml: lateral.sM``).
 
     Raises
     ------
@@ -196,25 +241,38 @@ def validate(instance: Any, schema: str | Path | Mapping[str, Any], where: str) 
         ``where.key.sub: got <value>; allowed: <what the schema allows>``. A missing required
         key is named by itself (``where.key``, value ``None``), an unknown one likewise.
     """
+    found = violation(instance, schema)
+    if found is None:
+        return
+    dotted = dotted_path(found.path)
+    if where.endswith(":"):
+        field = f"{where} {dotted}" if dotted else where[:-1]
+    else:
+        joint = "." if where and dotted and not dotted.startswith("[") else ""
+        field = f"{where}{joint}{dotted}" or "document"
+    raise InputError(field, found.value, found.allowed)
+
+
+def dotted_path(path: Sequence[str | int]) -> str:
+    """A violation's path in the project's wording: keys joined by dots, list indices in
+    brackets (``points[0].risks[1].risk``)."""
+    out = ""
+    for part in path:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out
+
+
+def subschema(schema: str | Path | Mapping[str, Any], definition: str) -> Mapping[str, Any]:
+    """The schema of one ``$defs`` entry of ``schema`` (its references still resolve), for a
+    part of a document checked on its own (one vehicle of a parameter set)."""
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
-    error = _first_error(_validator_class()(schema), instance)
-    if error is None:
-        return
-    path = [str(part) for part in error.absolute_path]
-    value = error.instance
-    if error.validator == "required":
-        missing = [k for k in error.validator_value if not (isinstance(value, Mapping) and k in value)]
-        path.append(missing[0] if missing else "")
-        value = None
-    elif error.validator in {"additionalProperties", "unevaluatedProperties"} and isinstance(value, Mapping):
-        known = set((error.schema.get("properties") or {}).keys())
-        unknown = sorted((k for k in value if k not in known), key=str)
-        if unknown:
-            path.append(str(unknown[0]))
-            value = error.instance[unknown[0]]
-    field = ".".join([where, *path]) if where else ".".join(path) or "document"
-    raise InputError(field, value, _allowed(error))
+    if definition not in (schema.get("$defs") or {}):
+        raise KeyError(definition)
+    return {"$defs": schema["$defs"], "$ref": f"#/$defs/{definition}"}
 
 
 def defaults(schema: str | Path | Mapping[str, Any]) -> dict[str, Any]:
@@ -267,11 +325,21 @@ def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequenc
     return dict(config)
 
 
-def finite_number(name: str, value: Any, *, positive: bool = False) -> float:
+def require_unique(name: str, values: Sequence[Any], allowed: str) -> None:
+    """One :class:`InputError` naming ``name`` (showing ``values``) when a value repeats: a rule
+    across list entries (unique names) that ``uniqueItems`` cannot say of one key of each entry."""
+    if len(set(values)) != len(values):
+        raise InputError(name, list(values), allowed)
+
+
+def finite_number(name: str, value: Any, *, positive: bool = False, unit: str = "") -> float:
     """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
-    naming ``name``; booleans are not numbers."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(name, value, "a finite number" + (" > 0" if positive else ""))
+    naming ``name``; booleans are not numbers (numpy scalars are). ``unit`` is added to the
+    allowed text (``a finite number > 0 [s]``)."""
+    suffix = (" > 0" if positive else "") + (f" [{unit}]" if unit else "")
+    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating))
+            or not math.isfinite(value)):
+        raise InputError(name, value, "a finite number" + suffix)
     if positive and not value > 0:
-        raise InputError(name, value, "a number > 0")
+        raise InputError(name, value, "a number" + suffix)
     return float(value)

@@ -8,8 +8,9 @@ why), so :func:`side_test_comparison` also runs every test with the stand-in fac
 twice as stiff and flags each quantity that moves by more than :data:`FACE_SENSITIVE_PCT`:
 those depend on the stand-in and say little about the model.
 
-The published figures, with their sources, are data (``sidecrash/data/sidetests/published.yaml``,
-quoted from ``../shared/reference/side-impact-field-data.md``). Field injury risks are drawn
+The published figures, with their sources, are data (``sidecrash/data/sidetests/published.yaml``;
+sources by key in ``docs/references.md``: FMVSS214, crashvlm, IIHS-SMASH, IIHS-tables, NASS-side,
+Chudnovsky2016). Field injury risks are drawn
 beside the model's joint risk versus Delta-V by :func:`plot_field_risk`, labelled as field
 data, never used as calibration targets.
 """
@@ -29,6 +30,7 @@ from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
 from .simulation import simulate
+from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "load_published", "model_quantities",
@@ -62,10 +64,10 @@ QUANTITIES = {
 
 
 def load_published(path: str | Path | None = None) -> dict[str, Any]:
-    """The published side-test and field figures (a YAML data file; default: the bundled one)."""
+    """The published side-test and field figures (a YAML data file of the schema
+    ``sidecrash/data/schemas/sidetests.schema.yaml``; default: the bundled one)."""
     data = read_yaml_file(Path(path) if path is not None else PUBLISHED_FILE, "side_tests.published")
-    if not isinstance(data, Mapping) or not isinstance(data.get("tests"), Mapping):
-        raise InputError("side_tests.published", str(path), "a YAML file with sections tests and field")
+    schema.validate(data, "sidetests", "side_tests.published")
     return dict(data)
 
 

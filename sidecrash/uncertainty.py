@@ -39,6 +39,8 @@ from .atomic import atomic_write_csv, atomic_write_parquet
 from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
+from . import schema
+from .studyconfig import SCHEMA_PATH
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -49,19 +51,13 @@ __all__ = [
     "plot_risk_bands", "plot_sensitivity", "plot_sufficiency",
 ]
 
-#: Folder of the bundled input-uncertainty files and their schema.
+#: Folder of the bundled input-uncertainty files (their schema:
+#: ``sidecrash/data/schemas/uncertainty.schema.yaml``).
 UNCERTAINTY_DIR = Path(__file__).resolve().parent / "data" / "uncertainty"
 
-#: Defaults of the ``uncertainty`` configuration section (the same as the workflow schema's).
-DEFAULT_UNCERTAINTY: dict[str, Any] = {
-    "inputs": "sedan-2001",
-    "seed": 20261216,
-    "sensitivity": {"n_base": 64, "condition": {"striking.speed_kmh": 48.0}, "bootstrap": 200,
-                    "confidence_level": 0.95},
-    "bands": {"n_draws": 48, "striking_speed_kmh": [30.0, 36.0, 42.0, 48.0, 54.0, 60.0],
-              "struck_mass_kg": [1000.0, 1500.0, 2250.0, 3500.0]},
-    "chunk_size": 64,
-}
+#: Defaults of the ``uncertainty`` configuration section: the workflow config schema's
+#: (``workflow/schemas/config.schema.yaml``), stated there once.
+DEFAULT_UNCERTAINTY: dict[str, Any] = schema.defaults(SCHEMA_PATH)["uncertainty"]
 
 #: Outputs whose Sobol indices are computed (summary names).
 SENSITIVITY_OUTPUTS = ("E_SI_kJ", "W_DB_kJ", "HIC36", "rib_deflection_mm", "P_torso_AIS3", "P_head_AIS3",
@@ -105,44 +101,27 @@ class InputSet:
         return [i.name for i in self.inputs]
 
 
-def _validate(data: Any, schema_path: Path, field: str) -> None:
-    """Check ``data`` against a JSON schema (YAML file); the first error becomes an InputError."""
-    import jsonschema
-
-    schema = read_yaml_file(schema_path, "schema")
-    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(data), key=lambda e: list(e.absolute_path))
-    if errors:
-        err = errors[0]
-        where = ".".join(str(p) for p in err.absolute_path)
-        raise InputError(f"{field}.{where}" if where else field, err.instance, err.message)
-
-
 def load_inputs(name_or_path: str | Path = "sedan-2001") -> InputSet:
     """Load an input-uncertainty file by bundled name or path (checked by its schema)."""
     text = str(name_or_path)
     path = Path(text)
     if not (path.suffix in {".yaml", ".yml"} or path.exists()):
-        names = sorted(p.stem for p in UNCERTAINTY_DIR.glob("*.yaml") if p.stem != "schema")
+        names = sorted(p.stem for p in UNCERTAINTY_DIR.glob("*.yaml"))
         if text not in names:
             raise InputError("uncertainty.inputs", text, "an input-uncertainty file or one of: " + ", ".join(names))
         path = UNCERTAINTY_DIR / f"{text}.yaml"
     data = read_yaml_file(path, "uncertainty.inputs")
-    _validate(data, UNCERTAINTY_DIR / "schema.yaml", "uncertainty.inputs")
+    schema.validate(data, "uncertainty", "uncertainty.inputs")
     inputs = []
     for k, entry in enumerate(data["inputs"]):
         dist = entry["distribution"]
-        needed = _DISTRIBUTIONS[dist][1]
         par = entry["parameters"]
-        if set(par) != set(needed):
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, f"the keys {', '.join(needed)} for {dist}")
-        if dist == "truncnormal" and not par["low"] < par["mean"] < par["high"]:
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, "low < mean < high")
-        if dist == "uniform" and not par["low"] < par["high"]:
-            raise InputError(f"uncertainty.inputs.inputs.{k}.parameters", par, "low < high")
+        # Cross-field rule: the bounds in order (and the mean between them).
+        order = {"truncnormal": ("low", "mean", "high"), "uniform": ("low", "high")}.get(dist, ())
+        if any(not par[lo] < par[hi] for lo, hi in zip(order, order[1:])):
+            raise InputError(f"uncertainty.inputs.inputs[{k}].parameters", par, " < ".join(order))
         inputs.append(UncertainInput(entry["name"], dist, dict(par), entry["mode"], tuple(entry["targets"]), entry["source"]))
-    names = [i.name for i in inputs]
-    if len(set(names)) != len(names):
-        raise InputError("uncertainty.inputs.inputs", names, "unique input names")
+    schema.require_unique("uncertainty.inputs.inputs", [i.name for i in inputs], "unique input names")
     return InputSet(data["name"], data["params"], tuple(inputs))
 
 

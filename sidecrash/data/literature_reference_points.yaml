@@ -3,7 +3,8 @@
 # These are values that the paper CITES in its sect. 4 "Discussion" from two other works; they
 # are NOT measurements and NOT crash tests. They are drawn as cited reference marks (their own
 # marker and legend text) beside the study's scenarios and any configured crash tests.
-# Read and validated by sidecrash.literature (load_reference_points, place_reference_points).
+# Read and validated by sidecrash.literature (load_reference_points, place_reference_points);
+# schema: sidecrash/data/schemas/literature.schema.yaml.
 #
 # Schema of one entry of `points`:
 #   id             unique identifier
@@ -11,7 +12,7 @@
 #   label          legend text; must say that the mark is not a measurement
 #   what           what the cited work computed (free text)
 #   paper_section  where the paper quotes it
-#   quote          the paper's statement, verbatim (text of ../shared/paper/, sect. 4)
+#   quote          the paper's statement, verbatim (Prochowski2022, sect. 4)
 #   mark           point (one E_SI) | interval (an E_SI range and a risk range, drawn as a box)
 #   conversion     how the cited predicate becomes a side impact energy E_SI [kJ]:
 #                    kinetic_energy  E_SI = 0.5 m v^2 with mass_kg [kg], speed_kmh [km/h]; the

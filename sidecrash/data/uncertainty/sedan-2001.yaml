@@ -1,5 +1,5 @@
 # Input uncertainty of the sedan-2001 study: what is not known, as distributions.
-# Read by sidecrash.uncertainty (schema: sidecrash/data/uncertainty/schema.yaml).
+# Read by sidecrash.uncertainty (schema: sidecrash/data/schemas/uncertainty.schema.yaml).
 # Each input: its distribution (uniform: low, high; normal: mean, sd; truncnormal: mean, sd, low,
 # high; lognormal: median, sigma of ln), the values it acts on (targets: dotted paths in the
 # parameter set, `params.` prefix, list entries by name or * for all, or scenario keys,
@@ -67,7 +67,7 @@ inputs:
     parameters: {low: 0.8, high: 1.0}
     mode: set
     targets: [scenario.road.friction]
-    source: "dry asphalt-concrete peak friction about 0.8-1.0 (../shared/reference/tyre-and-vehicle-data.md)"
+    source: "dry asphalt-concrete peak friction about 0.8-1.0 (a commonly quoted range; no single source at hand)"
   - name: impact_offset_m
     distribution: truncnormal
     parameters: {mean: 0.0, sd: 0.2, low: -0.6, high: 0.6}
