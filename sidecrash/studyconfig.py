@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -346,6 +347,10 @@ def _value_at(value: Any, parts: Sequence[str]) -> Any:
     return value
 
 
+#: One step of a dotted field name: ``.key`` or ``[index]``.
+_PATH_PART = re.compile(r"\.([^.\[]+)|\[(\d+)\]")
+
+
 def check_section(value: Any, section: str, key: str | None = None) -> None:
     """Validate a config section (or one key of it) with its schema node, in the house wording.
 
@@ -366,7 +371,8 @@ def check_section(value: Any, section: str, key: str | None = None) -> None:
     try:
         validate(value, node, where)
     except InputError as exc:
-        parts = exc.field[len(where) + 1:].split(".") if exc.field.startswith(where + ".") else []
+        rest = exc.field[len(where):] if exc.field.startswith(where) else ""
+        parts = [key or index for key, index in _PATH_PART.findall(rest)]
         bad, allowed = exc.value, exc.allowed
         if exc.value is None and exc.allowed.endswith("(the key is required)") and len(parts) >= 2:
             parts = parts[:-1]

@@ -10,7 +10,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from sidecrash import literature, riskfit
+from sidecrash import literature
+from sidecrash.analysis import delta_v
 from sidecrash.errors import InputError
 from test_experiments_study import synthetic_simulations
 
@@ -87,10 +88,10 @@ def test_ref_22_placement_matches_an_independent_computation_from_the_wdb_fit(tm
     assert (ref22["risk_low"] == 0.05).all() and (ref22["risk_high"] == 0.13).all()
     assert (ref22["W_DB_fit_struck_mass_kg"] == 1500.0).all() and (ref22["W_DB_fit_n"] == 16).all()
     assert not ref22["extrapolated"].any()
-    # the same numbers as the study's Table 6 (riskfit.delta_v_table)
+    # the same numbers as the study's Table 6 (delta_v.delta_v_table)
     coefficients = pd.DataFrame({"region": ["head", "torso"], "ais_level": [4, 4], "a": [-10.0, -2.5], "b": [0.04, 0.02],
                                  "E_SI_min_kJ": 30.0, "E_SI_max_kJ": 350.0})
-    table6 = riskfit.delta_v_table(sims, coefficients, riskfit.DEFAULT_DELTA_V)
+    table6 = delta_v.delta_v_table(sims, coefficients, delta_v.DEFAULT_DELTA_V)
     np.testing.assert_allclose(table6["E_SI_kJ"], e_si, rtol=1e-9)
     with pytest.raises(InputError, match="delta_v_wdb"):
         literature.place_reference_points("literature_reference_points")  # ref. [22] needs the study

@@ -19,7 +19,7 @@
 #                                    paper's own value may be given as paper_E_SI_kJ (checked)
 #                    delta_v_wdb     E_KB* = 0.5 m dv^2 for each delta_v_kmh [km/h], W_DB from
 #                                    the study's own W_DB(E_KB*) least-squares fit
-#                                    (sidecrash.riskfit.fit_wdb, as the paper's Table 6 does),
+#                                    (sidecrash.analysis.delta_v.fit_wdb, as the paper's Table 6 does),
 #                                    E_SI = E_KB* + W_DB (eq. 2); needs the study's simulations
 #                  with `note`: why the conversion holds (free text)
 #   risks          list of {quantity, ais_level, risk | risk_low + risk_high, panels}:
