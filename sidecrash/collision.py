@@ -1,10 +1,11 @@
 """Planar two-vehicle collision: equations of motion (the paper's eq. 6) and their integration.
 
-State vector (named offsets, see :data:`BODY_FIELDS` and :class:`CollisionModel`): for each car
-k in (A, B) the CG position x_Ck, y_Ck [m], heading psi_k [rad], CG velocity v_xk, v_yk [m/s]
-and yaw rate [rad/s], followed by the work integrals integrated with the motion (power-based
-energy bookkeeping): deformation work of A and of each struck zone, inter-body friction work and
-tyre work of each car [J]; last, the crush delta of every zone pair [m] (see
+State vector (its layout is :class:`StateLayout`, the one place that says where a state sits;
+readers index it by name, never by bare position): for each car k in (A, B) the six kinematic
+states of :data:`BODY_FIELDS` - CG position x_Ck, y_Ck [m], heading psi_k [rad], CG velocity
+v_xk, v_yk [m/s] and yaw rate [rad/s] - followed by the work integrals integrated with the motion
+(power-based energy bookkeeping): deformation work of A and of each struck zone, inter-body
+friction work and tyre work of each car [J]; last, the crush delta of every zone pair [m] (see
 :mod:`sidecrash.contact`).
 
 Integration is a fixed-step classic Runge-Kutta (RK4). The contact's hysteresis history (the
@@ -28,14 +29,98 @@ from . import tyre as tyre_model
 from .contact import PAIR_FIELDS, ContactHistory, ContactModel, ContactState
 from .vehicle import Vehicle
 
-__all__ = ["BODY_FIELDS", "BodyStates", "BodyRates", "CollisionModel", "CollisionRun", "ContactSeries",
-           "integrate_collision", "step_counts"]
+__all__ = ["BODY_FIELDS", "N_BODY", "X", "Y", "PSI", "VX", "VY", "OMEGA", "CAR_A", "CAR_B", "StateLayout",
+           "BodyStates", "BodyRates", "CollisionModel", "CollisionRun", "ContactSeries", "integrate_collision",
+           "step_counts"]
 
-#: Names of the six kinematic states of each car, in storage order.
+#: Names of the six kinematic states of each car, in storage order: CG position x, y [m],
+#: heading psi [rad], CG velocity v_x, v_y [m/s], yaw rate omega [rad/s] (global frame).
 BODY_FIELDS = ("x_m", "y_m", "psi_rad", "vx_m_s", "vy_m_s", "omega_rad_s")
-_N_BODY = len(BODY_FIELDS)
-_X, _Y, _PSI, _VX, _VY, _OMEGA = range(_N_BODY)
-_A, _B = 0, 1
+#: Kinematic states per car [-].
+N_BODY = len(BODY_FIELDS)
+#: Offsets of the kinematic states within a car's block of the state vector [-]: x [m], y [m],
+#: psi [rad], v_x [m/s], v_y [m/s], omega [rad/s] (the order of :data:`BODY_FIELDS`).
+X, Y, PSI, VX, VY, OMEGA = range(N_BODY)
+#: Car indices (block k of the state vector, ``StateLayout.body(k)``): A striking, B struck.
+CAR_A, CAR_B = 0, 1
+
+
+@dataclass(frozen=True)
+class StateLayout:
+    """Where each state sits in the state vector y of a collision (and the columns of
+    :attr:`CollisionRun.y`).
+
+    The kinematic block of car k is ``body(k)`` (offsets within it: :data:`X` ... :data:`OMEGA`);
+    the work integrals and crushes follow.
+
+    Parameters
+    ----------
+    n_zones_b : int
+        Zones of the struck car B [-].
+    n_pairs : int
+        Zone pairs of the contact [-].
+
+    Attributes
+    ----------
+    w_da : int
+        Deformation work of the striking car A [J].
+    w_db : slice
+        Deformation work of each struck zone B1, B2, ... [J].
+    w_tab : int
+        Inter-body friction work W_TAB [J].
+    w_fa, w_fb : int
+        Tyre work of car A and of car B [J] (minus the tyre forces' power, integrated).
+    crush : slice
+        Crush delta of each zone pair, pair index r * n_B + s [m].
+    n_states : int
+        Length of the state vector [-].
+    """
+
+    n_zones_b: int
+    n_pairs: int
+
+    @staticmethod
+    def body(k: int) -> slice:
+        """The six kinematic states of car k (:data:`CAR_A`, :data:`CAR_B`)."""
+        return slice(k * N_BODY, (k + 1) * N_BODY)
+
+    @staticmethod
+    def index(k: int, offset: int) -> int:
+        """Position of the kinematic state ``offset`` (:data:`X` ... :data:`OMEGA`) of car k."""
+        return k * N_BODY + offset
+
+    @property
+    def n_kinematic(self) -> int:
+        """Kinematic states of both cars [-] (the leading block of y)."""
+        return 2 * N_BODY
+
+    @property
+    def w_da(self) -> int:
+        return self.n_kinematic
+
+    @property
+    def w_db(self) -> slice:
+        return slice(self.w_da + 1, self.w_da + 1 + self.n_zones_b)
+
+    @property
+    def w_tab(self) -> int:
+        return self.w_db.stop
+
+    @property
+    def w_fa(self) -> int:
+        return self.w_tab + 1
+
+    @property
+    def w_fb(self) -> int:
+        return self.w_tab + 2
+
+    @property
+    def crush(self) -> slice:
+        return slice(self.w_fb + 1, self.w_fb + 1 + self.n_pairs)
+
+    @property
+    def n_states(self) -> int:
+        return self.crush.stop
 
 
 class BodyStates(NamedTuple):
@@ -104,19 +189,15 @@ class CollisionModel:
         self.contact = contact
         self.tyres = tyres
         self.n_zones_b = len(struck.zones)
-        n_kin = 2 * _N_BODY
-        self.i_wda = n_kin
-        self.s_wdb = slice(n_kin + 1, n_kin + 1 + self.n_zones_b)
-        self.i_wtab = n_kin + 1 + self.n_zones_b
-        self.i_wfa = self.i_wtab + 1
-        self.i_wfb = self.i_wtab + 2
-        self.s_crush = slice(self.i_wfb + 1, self.i_wfb + 1 + contact.n_pairs)
-        self.n_states = self.s_crush.stop
+        #: Positions of the states in y (:class:`StateLayout`).
+        self.layout = StateLayout(self.n_zones_b, contact.n_pairs)
+        self.n_states = self.layout.n_states
 
     @staticmethod
     def body(y: np.ndarray, k: int) -> np.ndarray:
-        """The six kinematic states of car k (0 = A, 1 = B) as a view of y."""
-        return y[k * _N_BODY:(k + 1) * _N_BODY]
+        """The six kinematic states of car k (:data:`CAR_A`, :data:`CAR_B`) as a view of y
+        (along its first axis)."""
+        return y[StateLayout.body(k)]
 
     def states(self, run: "CollisionRun", k: int) -> BodyStates:
         """States of car k over the run, by name."""
@@ -131,12 +212,12 @@ class CollisionModel:
         out = np.zeros((2, 4))
         for ts in self.tyres:
             body = np.array([bodies[k] for k in ts.car])  # (n_wheels, 6)
-            psi = body[:, _PSI]
+            psi = body[:, PSI]
             c, s = np.cos(psi), np.sin(psi)
             wu, wv = ts.wheels_m[:, 0], ts.wheels_m[:, 1]
             rx, ry = c * wu - s * wv, s * wu + c * wv
-            vx = body[:, _VX] - body[:, _OMEGA] * ry
-            vy = body[:, _VY] + body[:, _OMEGA] * rx
+            vx = body[:, VX] - body[:, OMEGA] * ry
+            vy = body[:, VY] + body[:, OMEGA] * rx
             # Contact-point velocity in wheel (car) axes: x forward, y left.
             v_long = c * vx + s * vy
             v_lat = -s * vx + c * vy
@@ -144,7 +225,7 @@ class CollisionModel:
             f_long, f_lat = tyre_model.combined_forces(s_x, s_y, ts.characteristic)
             fx = c * f_long - s * f_lat
             fy = s * f_long + c * f_lat
-            for k in (_A, _B):
+            for k in (CAR_A, CAR_B):
                 m = ts.car == k
                 out[k, 0] += fx[m].sum()
                 out[k, 1] += fy[m].sum()
@@ -158,27 +239,29 @@ class CollisionModel:
         With ``diagnostics`` (the first stage of a step) the contact normal is updated and the
         per-pair arrays are returned; the other stages reuse the normal of the history.
         """
+        lay = self.layout
         dy = np.zeros_like(y)
-        bodies = (self.body(y, _A), self.body(y, _B))
-        cs = self.contact.evaluate(bodies[_A][:3], bodies[_A][3:], bodies[_B][:3], bodies[_B][3:], y[self.s_crush],
-                                   history, diagnostics=diagnostics, update_normal=diagnostics)
+        bodies = (self.body(y, CAR_A), self.body(y, CAR_B))
+        pose, vel = slice(X, PSI + 1), slice(VX, OMEGA + 1)
+        cs = self.contact.evaluate(bodies[CAR_A][pose], bodies[CAR_A][vel], bodies[CAR_B][pose], bodies[CAR_B][vel],
+                                   y[lay.crush], history, diagnostics=diagnostics, update_normal=diagnostics)
         forces = np.array([[cs.force_N[0], cs.force_N[1], cs.moment_A_Nm, 0.0],
                            [-cs.force_N[0], -cs.force_N[1], cs.moment_B_Nm, 0.0]])
         if self.tyres is not None:
             forces += self._tyre_forces(bodies)
         for k, (car, body) in enumerate(zip(self.cars, bodies)):
-            d = dy[k * _N_BODY:(k + 1) * _N_BODY]
-            d[_X], d[_Y], d[_PSI] = body[_VX], body[_VY], body[_OMEGA]
-            d[_VX] = forces[k, 0] / car.mass_kg
-            d[_VY] = forces[k, 1] / car.mass_kg
-            d[_OMEGA] = forces[k, 2] / car.yaw_inertia_kg_m2
+            d = dy[lay.body(k)]
+            d[X], d[Y], d[PSI] = body[VX], body[VY], body[OMEGA]
+            d[VX] = forces[k, 0] / car.mass_kg
+            d[VY] = forces[k, 1] / car.mass_kg
+            d[OMEGA] = forces[k, 2] / car.yaw_inertia_kg_m2
         tyre_power = forces[:, 3]
-        dy[self.i_wda] = cs.power_a_W
-        dy[self.s_wdb] = cs.power_b_W
-        dy[self.i_wtab] = cs.friction_power_W
-        dy[self.i_wfa] = -tyre_power[_A]
-        dy[self.i_wfb] = -tyre_power[_B]
-        dy[self.s_crush] = cs.crush_rate_m_s
+        dy[lay.w_da] = cs.power_a_W
+        dy[lay.w_db] = cs.power_b_W
+        dy[lay.w_tab] = cs.friction_power_W
+        dy[lay.w_fa] = -tyre_power[CAR_A]
+        dy[lay.w_fb] = -tyre_power[CAR_B]
+        dy[lay.crush] = cs.crush_rate_m_s
         return dy, cs
 
 
@@ -301,7 +384,7 @@ def integrate_collision(model: CollisionModel, y0: np.ndarray, time_step_s: floa
     i = 0
     while True:
         t = i * h
-        model.contact.update_history(history, y[model.s_crush])
+        model.contact.update_history(history, y[model.layout.crush])
         k1, cs = model.rhs(t, y, history, diagnostics=True)
         history.normal = cs.normal
         watch.see(cs)

@@ -34,7 +34,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy.integrate import cumulative_trapezoid
 
+from .collision import CAR_A, CAR_B, CollisionModel, CollisionRun
 from .units import J_PER_KJ, KMH_TO_M_S, m_s_to_kmh
 
 __all__ = ["Books", "book", "kinetic_energy_J", "translational_energy_kJ", "trapezoid_work_J"]
@@ -52,9 +54,22 @@ def translational_energy_kJ(mass_kg, speed_kmh):
 
 
 def trapezoid_work_J(force_N: np.ndarray, depth_m: np.ndarray) -> np.ndarray:
-    """Cumulative work of eq. 23 along axis 0: W_j = W_{j-1} + (R_j + R_{j-1})/2 (c_j - c_{j-1}) [J]."""
-    increments = 0.5 * (force_N[1:] + force_N[:-1]) * np.diff(depth_m, axis=0)
-    return np.concatenate([np.zeros_like(force_N[:1]), np.cumsum(increments, axis=0)])
+    """Cumulative work of eq. 23 along axis 0: W_j = W_{j-1} + (R_j + R_{j-1})/2 (c_j - c_{j-1}) [J].
+
+    Parameters
+    ----------
+    force_N : ndarray (n, ...)
+        Force R at the steps [N].
+    depth_m : ndarray, same shape
+        Depth c at the steps [m].
+
+    Returns
+    -------
+    ndarray, same shape
+        Work from the first step on [J] (0 at the first step); the trapezoid rule of
+        :func:`scipy.integrate.cumulative_trapezoid`.
+    """
+    return cumulative_trapezoid(force_N, depth_m, axis=0, initial=0.0)
 
 
 def _ffill_inactive(depth: np.ndarray, active: np.ndarray) -> np.ndarray:
@@ -86,7 +101,7 @@ def _material_point_speed(body, i: int, anchor: np.ndarray, j: int) -> np.ndarra
     return np.array([body.vx_m_s[i] - w * r[1], body.vy_m_s[i] + w * r[0]])
 
 
-def book(model, run) -> Books:
+def book(model: CollisionModel, run: CollisionRun) -> Books:
     """Energy balance, events and per-step table of a collision run.
 
     The headline works (W_DA, W_DB, W_DB_Bs, W_TAB, W_FA, W_FB) are the power-route integrals;
@@ -95,6 +110,8 @@ def book(model, run) -> Books:
     Parameters
     ----------
     model : CollisionModel
+        The model of the run; its :attr:`~sidecrash.collision.CollisionModel.layout` says where
+        the work integrals sit in the state vector.
     run : CollisionRun
         From the reference integrator or the compiled kernel; the books read its contact
         diagnostics as arrays (:meth:`CollisionRun.contact_series`), so both paths share this
@@ -107,7 +124,7 @@ def book(model, run) -> Books:
     n_b = len(car_b.zones)
     zone_names = car_b.zone_names
     pair_s = model.contact.pair_s
-    body_a, body_b = model.states(run, 0), model.states(run, 1)
+    body_a, body_b = model.states(run, CAR_A), model.states(run, CAR_B)
 
     ea = kinetic_energy_J(car_a.mass_kg, car_a.yaw_inertia_kg_m2, body_a.vx_m_s, body_a.vy_m_s, body_a.omega_rad_s)
     eb = kinetic_energy_J(car_b.mass_kg, car_b.yaw_inertia_kg_m2, body_b.vx_m_s, body_b.vy_m_s, body_b.omega_rad_s)
@@ -124,13 +141,14 @@ def book(model, run) -> Books:
         w_zone_b23[:, s] = w_pair_b[:, pair_s == s].sum(axis=1)
     w_da23 = w_pair_a.sum(axis=1)
     w_db23 = w_zone_b23.sum(axis=1)
-    # Route 2, power integrals carried with the motion.
-    w_da = y[:, model.i_wda]
-    w_zone_b = y[:, model.s_wdb]
+    # Route 2, power integrals carried with the motion (their places: collision.StateLayout).
+    layout = model.layout
+    w_da = y[:, layout.w_da]
+    w_zone_b = y[:, layout.w_db]
     w_db = w_zone_b.sum(axis=1)
-    w_tab = y[:, model.i_wtab]
-    w_fa = y[:, model.i_wfa]
-    w_fb = y[:, model.i_wfb]
+    w_tab = y[:, layout.w_tab]
+    w_fa = y[:, layout.w_fa]
+    w_fb = y[:, layout.w_fb]
     e0 = ea[0] + eb[0]
     e_r = e0 - ea - eb - w_da - w_db - w_tab - w_fa - w_fb
     e_r23 = e0 - ea - eb - w_da23 - w_db23 - w_tab - w_fa - w_fb
@@ -259,7 +277,7 @@ def book(model, run) -> Books:
             summary["restitution"] = float(-rel[1] / rel[0]) if rel[0] != 0 else nan
 
     cols: dict[str, np.ndarray] = {"t_s": t}
-    for k, name in enumerate(("A", "B")):
+    for k, name in ((CAR_A, "A"), (CAR_B, "B")):
         car = model.cars[k]
         body, rate = model.states(run, k), model.rates(run, k)
         c, s_ = np.cos(body.psi_rad), np.sin(body.psi_rad)

@@ -37,8 +37,9 @@ import numpy as np
 from numba.extending import register_jitable
 
 from . import occupant
+from . import collision
 from .collision import CollisionModel, CollisionRun, ContactSeries, step_counts
-from .contact import _AREA_EPS_m2, PAIR_FIELDS
+from .contact import AREA_EPS_m2, PAIR_FIELDS
 from .tyre import _TINY as _tyre_tiny
 
 __all__ = ["collision_arrays", "forces_on_grid", "integrate", "integrate_solid"]
@@ -55,6 +56,15 @@ if _PAIR_FIELDS != PAIR_FIELDS:  # pragma: no cover - a guard for a future chang
     raise ImportError(f"sidecrash.kernel writes the pair fields {_PAIR_FIELDS}, sidecrash.contact has {PAIR_FIELDS}")
 _N_FIELDS = len(_PAIR_FIELDS)
 (_AREA, _WIDTH, _DEPTH, _CRUSH, _CA, _CB, _RN, _RT, _CLOSE, _SLIDE) = range(_N_FIELDS)
+#: Layout of a car's kinematic block in the state vector (:class:`sidecrash.collision.StateLayout`):
+#: states per car and the offsets of x [m], y [m], psi [rad], v_x, v_y [m/s], omega [rad/s].
+#: Copied for the cache (as the pair fields), refused when sidecrash.collision's differ; the
+#: positions of the work integrals and crushes are passed as arguments (``layout``).
+_N_BODY = 6
+_X, _Y, _PSI, _VX, _VY, _OMEGA = range(_N_BODY)
+if (_N_BODY, _X, _Y, _PSI, _VX, _VY, _OMEGA) != (collision.N_BODY, collision.X, collision.Y, collision.PSI,
+                                                  collision.VX, collision.VY, collision.OMEGA):  # pragma: no cover
+    raise ImportError("sidecrash.kernel's body layout differs from sidecrash.collision's")
 #: Guard for divisions by a squared slip magnitude (sidecrash.tyre's, copied for the cache).
 _TINY = 1.0e-300
 if _TINY != _tyre_tiny:  # pragma: no cover - a guard for a future change of tyre.py
@@ -65,7 +75,7 @@ if _TINY != _tyre_tiny:  # pragma: no cover - a guard for a future change of tyr
 # --------------------------------------------------------------------------------------------
 
 register_jitable(occupant.solid_forces)
-register_jitable(occupant._solid_rate)
+register_jitable(occupant.solid_rate)
 #: :func:`sidecrash.occupant.integrate_solid`, compiled.
 integrate_solid = numba.njit(**_JIT)(occupant.integrate_solid)
 #: :func:`sidecrash.occupant.forces_on_grid`, compiled.
@@ -432,12 +442,12 @@ def _tyres(tyre, y, out):
     car, wu, wv, locked, v_n, fz, inv_hx, inv_hy, px2, py2 = tyre
     for w in range(car.shape[0]):
         k = car[w]
-        o = 6 * k
-        psi = y[o + 2]
+        o = _N_BODY * k
+        psi = y[o + _PSI]
         c, s = math.cos(psi), math.sin(psi)
         rx, ry = c * wu[w] - s * wv[w], s * wu[w] + c * wv[w]
-        vx = y[o + 3] - y[o + 5] * ry
-        vy = y[o + 4] + y[o + 5] * rx
+        vx = y[o + _VX] - y[o + _OMEGA] * ry
+        vy = y[o + _VY] + y[o + _OMEGA] * rx
         v_long = c * vx + s * vy
         v_lat = -s * vx + c * vy
         if locked[w]:
@@ -494,7 +504,8 @@ def _rhs(geo, tab, par, tyre, has_tyres, mass, inertia, layout, ws, ws_rhs, y, d
     n_pairs = pairs.shape[1]
     pb, rate, forces, tyre_out = ws_rhs
     m_a, m_b, power_a, friction_power = _contact(
-        geo, tab, par, ws, y[0:3], y[3:6], y[6:9], y[9:12], y[crush0:crush0 + n_pairs], d_max, hist_n,
+        geo, tab, par, ws, y[_X:_PSI + 1], y[_VX:_OMEGA + 1], y[_N_BODY + _X:_N_BODY + _PSI + 1],
+        y[_N_BODY + _VX:_N_BODY + _OMEGA + 1], y[crush0:crush0 + n_pairs], d_max, hist_n,
         update_normal, out_f, pb, rate, out_n, out_app, pairs, points)
     forces[:, :] = 0.0
     forces[0, 0], forces[0, 1], forces[0, 2] = out_f[0], out_f[1], m_a
@@ -506,11 +517,11 @@ def _rhs(geo, tab, par, tyre, has_tyres, mass, inertia, layout, ws, ws_rhs, y, d
             for j in range(4):
                 forces[k, j] += tyre_out[k, j]
     for k in range(2):
-        o = 6 * k
-        dy[o + 0], dy[o + 1], dy[o + 2] = y[o + 3], y[o + 4], y[o + 5]
-        dy[o + 3] = forces[k, 0] / mass[k]
-        dy[o + 4] = forces[k, 1] / mass[k]
-        dy[o + 5] = forces[k, 2] / inertia[k]
+        o = _N_BODY * k
+        dy[o + _X], dy[o + _Y], dy[o + _PSI] = y[o + _VX], y[o + _VY], y[o + _OMEGA]
+        dy[o + _VX] = forces[k, 0] / mass[k]
+        dy[o + _VY] = forces[k, 1] / mass[k]
+        dy[o + _OMEGA] = forces[k, 2] / inertia[k]
     dy[i_wda] = power_a
     for s in range(nb):
         dy[wdb0 + s] = pb[s]
@@ -628,7 +639,7 @@ def collision_arrays(model: CollisionModel):
     tab = (np.ascontiguousarray(t.force_N_per_m), np.ascontiguousarray(t.c_a_m), float(t.d_step_m),
            float(t.elastic_a), float(t.elastic_b), float(t.elastic_limit_a_m), float(t.elastic_limit_b_m),
            np.ascontiguousarray(cm._initial_share_b, dtype=float))
-    par = (float(cm.friction), float(cm.friction_speed), float(cm.damping), float(_AREA_EPS_m2))
+    par = (float(cm.friction), float(cm.friction_speed), float(cm.damping), float(AREA_EPS_m2))
     groups = model.tyres or ()
     if groups:
         def cat(f):
@@ -647,7 +658,8 @@ def collision_arrays(model: CollisionModel):
                 np.zeros((5, 0)))
     mass = np.array([a.mass_kg, b.mass_kg], dtype=float)
     inertia = np.array([a.yaw_inertia_kg_m2, b.yaw_inertia_kg_m2], dtype=float)
-    layout = (model.i_wda, model.s_wdb.start, model.i_wtab, model.i_wfa, model.i_wfb, model.s_crush.start)
+    lay = model.layout
+    layout = (lay.w_da, lay.w_db.start, lay.w_tab, lay.w_fa, lay.w_fb, lay.crush.start)
     return geo, tab, par, tyre, bool(groups), mass, inertia, layout
 
 

@@ -258,8 +258,10 @@ def solid_forces(p: np.ndarray, u: float, v: float, du: float, dv: float, eta_c:
     return f_u, f_v + sign * door, gap, -door
 
 
-def _solid_rate(p, t, inputs, slopes, i, ti, u, v, du, dv):
-    """Time derivative (u', v', u'', v'') at time ti within input interval i."""
+def solid_rate(p, t, inputs, slopes, i, ti, u, v, du, dv):
+    """Time derivative (u', v', u'', v'') [m/s, m/s, m/s^2, m/s^2] of a solid at time ti [s]
+    within input interval i (the right-hand side of :func:`integrate_solid`; public so that
+    :mod:`sidecrash.kernel` can compile it)."""
     h = ti - t[i]
     eta_c = inputs[i, _IN_ETA_C] + h * slopes[i, _IN_ETA_C]
     eta_c_rate = inputs[i, _IN_ETA_C_RATE] + h * slopes[i, _IN_ETA_C_RATE]
@@ -311,12 +313,12 @@ def integrate_solid(p: np.ndarray, t: np.ndarray, inputs: np.ndarray, substeps: 
         h = (t[i + 1] - t[i]) / substeps
         for j in range(substeps):
             ti = t[i] + j * h
-            k1 = _solid_rate(p, t, inputs, slopes, i, ti, u, v, du, dv)
-            k2 = _solid_rate(p, t, inputs, slopes, i, ti + h / 2, u + h / 2 * k1[0], v + h / 2 * k1[1],
+            k1 = solid_rate(p, t, inputs, slopes, i, ti, u, v, du, dv)
+            k2 = solid_rate(p, t, inputs, slopes, i, ti + h / 2, u + h / 2 * k1[0], v + h / 2 * k1[1],
                              du + h / 2 * k1[2], dv + h / 2 * k1[3])
-            k3 = _solid_rate(p, t, inputs, slopes, i, ti + h / 2, u + h / 2 * k2[0], v + h / 2 * k2[1],
+            k3 = solid_rate(p, t, inputs, slopes, i, ti + h / 2, u + h / 2 * k2[0], v + h / 2 * k2[1],
                              du + h / 2 * k2[2], dv + h / 2 * k2[3])
-            k4 = _solid_rate(p, t, inputs, slopes, i, ti + h, u + h * k3[0], v + h * k3[1],
+            k4 = solid_rate(p, t, inputs, slopes, i, ti + h, u + h * k3[0], v + h * k3[1],
                              du + h * k3[2], dv + h * k3[3])
             u += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
             v += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])

@@ -17,7 +17,8 @@ import shapely
 
 from . import energy, injury
 from . import tyre as tyre_model
-from .collision import BODY_FIELDS, CollisionModel, TyreSet, integrate_collision
+from .collision import (CAR_A, CAR_B, N_BODY, OMEGA, PSI, VX, VY, X, Y, CollisionModel, StateLayout, TyreSet,
+                        integrate_collision)
 from .units import KMH_TO_M_S
 from .contact import ContactModel
 from .errors import InputError
@@ -123,9 +124,12 @@ def _initial_state(striking: Vehicle, struck: Vehicle, sc: Scenario, side_sign: 
     if sideways[0] > 0:  # the perpendicular with a rearward component along B's u axis
         sideways = -sideways
     travel = math.cos(crab) * heading_a + math.sin(crab) * sideways
-    y0 = np.zeros(2 * len(BODY_FIELDS))
-    y0[:6] = [cg_a[0], cg_a[1], psi_a, v_a * travel[0], v_a * travel[1], 0.0]
-    y0[6:] = [cg_b[0], cg_b[1], psi_b, v_b * math.cos(psi_b), v_b * math.sin(psi_b), 0.0]
+    y0 = np.zeros(2 * N_BODY)
+    body_a, body_b = y0[StateLayout.body(CAR_A)], y0[StateLayout.body(CAR_B)]
+    body_a[X], body_a[Y], body_a[PSI] = cg_a[0], cg_a[1], psi_a
+    body_a[VX], body_a[VY], body_a[OMEGA] = v_a * travel[0], v_a * travel[1], 0.0
+    body_b[X], body_b[Y], body_b[PSI] = cg_b[0], cg_b[1], psi_b
+    body_b[VX], body_b[VY], body_b[OMEGA] = v_b * math.cos(psi_b), v_b * math.sin(psi_b), 0.0
     return y0
 
 
@@ -166,8 +170,8 @@ def build_model(scenario: Scenario) -> _Setup:
         tyres = tuple(groups) or None
     model = CollisionModel(striking, struck, contact, tyres)
     y0_kin = _initial_state(striking, struck, scenario, side_sign)
-    y0 = np.zeros(model.n_states)
-    y0[: y0_kin.size] = y0_kin
+    y0 = np.zeros(model.layout.n_states)  # work integrals and crushes start at zero
+    y0[: model.layout.n_kinematic] = y0_kin
     return _Setup(scenario, params, striking, struck, model, y0, side_sign)
 
 
@@ -195,7 +199,7 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
     setup = build_model(scenario)
     solver = scenario["solver"]
     compiled = solver["backend"] == "compiled"
-    history = setup.model.contact.new_history(setup.y0[2 + len(BODY_FIELDS)])
+    history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
     if compiled:
         from . import kernel
 
@@ -220,7 +224,7 @@ def _occupant(setup: _Setup, run, books, compiled: bool):
     params = setup.params
     solids = dummy_from_params(params.get("dummy"))
     struck = setup.struck
-    body, rate = setup.model.states(run, 1), setup.model.rates(run, 1)
+    body, rate = setup.model.states(run, CAR_B), setup.model.rates(run, CAR_B)
     zone_u = np.array([[z.polygon_m[:, 0].max(), z.polygon_m[:, 0].min()] for z in struck.zones])
     order = np.argsort(-zone_u[:, 0])
     depths = books.zone_depth_m[:, order]

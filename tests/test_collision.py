@@ -233,7 +233,7 @@ def test_rectangle_clipping_equals_general_intersection(angle_deg):
     history = contact.new_history(0.0)
     run = integrate_collision(setup.model, setup.y0, 5e-4, 0.04, history)
     a, b = setup.model.body(run.y[-1], 0), setup.model.body(run.y[-1], 1)
-    crush = run.y[-1][setup.model.s_crush]
+    crush = run.y[-1][setup.model.layout.crush]
     fast = contact.evaluate(a[:3], a[3:], b[:3], b[3:], crush, history)
     rects, contact._rects_b = contact._rects_b, None
     try:

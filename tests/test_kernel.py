@@ -15,7 +15,7 @@ import pytest
 
 import sidecrash
 from sidecrash import kernel
-from sidecrash.collision import integrate_collision
+from sidecrash.collision import CAR_B, PSI, StateLayout, integrate_collision
 from sidecrash.energy import book
 from sidecrash.simulation import build_model
 
@@ -102,7 +102,7 @@ def test_general_convex_clipping_equals_reference():
     for backend in ("reference", "compiled"):
         setup = build_model(scenario)
         setup.model.contact._rects_b = None
-        history = setup.model.contact.new_history(setup.y0[8])
+        history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
         if backend == "reference":
             run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
                                       t_limit_s=solver["t_limit_s"])
