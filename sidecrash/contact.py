@@ -63,6 +63,7 @@ regions (the body outlines); all pairs share that normal. With fewer or more tha
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,14 +71,14 @@ import shapely
 
 from .vehicle import Vehicle
 
-__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS"]
+__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS", "AREA_EPS_m2"]
 
 #: Grid points of the tabulated series characteristics [-].
 _TABLE_POINTS = 4001
 #: Bisection iterations used to tabulate the series split [-] (2^-50 of the depth range).
 _BISECTION_STEPS = 50
 #: Areas below this are treated as no overlap [m^2].
-_AREA_EPS_m2 = 1e-10
+AREA_EPS_m2 = 1e-10
 
 
 @dataclass(frozen=True)
@@ -113,20 +114,11 @@ class SeriesTable:
         Tables are cached by the zones' characteristics, so a study that simulates many
         collisions with one parameter set builds them once per process.
         """
-        def key(car: Vehicle):
-            return (car.elastic_fraction, car.elastic_limit_m) + tuple(
-                (z.width_m, z.depth_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2) for z in car.zones)
-
-        cache_key = (key(striking), key(struck))
-        table = _TABLE_CACHE.get(cache_key)
-        if table is None:
-            if len(_TABLE_CACHE) >= _TABLE_CACHE_SIZE:
-                _TABLE_CACHE.pop(next(iter(_TABLE_CACHE)))
-            table = _TABLE_CACHE[cache_key] = cls._tabulate(striking, struck)
-        return table
+        return _cached_table(_ByCharacteristics(striking), _ByCharacteristics(struck))
 
     @classmethod
     def _tabulate(cls, striking: Vehicle, struck: Vehicle) -> "SeriesTable":
+        """Tabulate without the cache (:meth:`build` caches)."""
         za, zb = striking.zones, struck.zones
         d_max = max(z.depth_m for z in za) + max(z.depth_m for z in zb)
         d = np.linspace(0.0, d_max, _TABLE_POINTS)
@@ -210,9 +202,32 @@ class SeriesTable:
         return f, c_a, c_b, ratio_a, ratio_b
 
 
-#: Series tables by zone characteristics (see :meth:`SeriesTable.build`), oldest dropped first.
-_TABLE_CACHE: dict = {}
-_TABLE_CACHE_SIZE = 32
+#: Series tables kept per process (see :meth:`SeriesTable.build`) [-].
+TABLE_CACHE_SIZE = 32
+
+
+class _ByCharacteristics:
+    """A car compared and hashed by what its series tables depend on: the elastic fraction and
+    limit and each zone's width, depth and eq.-10 coefficients (the cache key of the tables)."""
+
+    __slots__ = ("car", "key")
+
+    def __init__(self, car: Vehicle):
+        self.car = car
+        self.key = (car.elastic_fraction, car.elastic_limit_m) + tuple(
+            (z.width_m, z.depth_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2) for z in car.zones)
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, _ByCharacteristics) and self.key == other.key
+
+
+@functools.lru_cache(maxsize=TABLE_CACHE_SIZE)
+def _cached_table(striking: _ByCharacteristics, struck: _ByCharacteristics) -> SeriesTable:
+    """The series table of two cars, tabulated once per combination of characteristics."""
+    return SeriesTable._tabulate(striking.car, struck.car)
 
 
 @dataclass
@@ -488,7 +503,7 @@ class ContactModel:
             return self._no_contact(history, diagnostics)
         overlap = self._overlaps(za, cand, pose_b)
         area_c = shapely.area(overlap)
-        keep = area_c > _AREA_EPS_m2
+        keep = area_c > AREA_EPS_m2
         if not keep.any():
             return self._no_contact(history, diagnostics)
         active = cand[keep]
