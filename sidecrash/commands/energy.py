@@ -5,6 +5,8 @@ import argparse
 import math
 import re
 
+from tabulate import tabulate
+
 from ..errors import InputError
 from .risk import add_coefficient_options, read_bands, read_table
 
@@ -12,8 +14,8 @@ _OUTCOME = re.compile(r"^(head|torso):AIS([1-6])=(yes|no)$")
 
 #: Why an interval bound is NaN (printed beside it).
 _NOTES = {
-    "E_SI_low_kJ": "  (no lower bound: the likelihood interval reaches the low end of the fitted E_SI range)",
-    "E_SI_high_kJ": "  (no upper bound: the likelihood interval reaches the high end of the fitted E_SI range)",
+    "E_SI_low_kJ": "(no lower bound: the likelihood interval reaches the low end of the fitted E_SI range)",
+    "E_SI_high_kJ": "(no upper bound: the likelihood interval reaches the high end of the fitted E_SI range)",
 }
 
 
@@ -62,8 +64,8 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--outcome", text, "REGION:AISn=yes|no with REGION head or torso, e.g. torso:AIS3=yes")
         outcomes[(m.group(1), int(m.group(2)))] = m.group(3) == "yes"
     result = energy_from_outcomes(table, outcomes, args.confidence)
-    for key, value in result.items():
-        print(f"{key:15s} {value:.4g}{_NOTES.get(key, '') if math.isnan(value) else ''}")
+    rows = [(key, value, _NOTES.get(key, "") if math.isnan(value) else "") for key, value in result.items()]
+    print("\n".join(line.rstrip() for line in tabulate(rows, tablefmt="plain", floatfmt=".4g").splitlines()))
     if result.get("at_range_end") == 1.0:
         print("note: E_SI_kJ is an end of the fitted E_SI range: the outcomes do not bound the energy on that side")
     return 0

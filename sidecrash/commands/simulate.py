@@ -2,15 +2,20 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from pathlib import Path
+
+from tabulate import tabulate
 
 from ..atomic import atomic_write_json, atomic_write_parquet
 from ..errors import InputError
 from ..limits import NO_COLLISION, collision_happened
 from ..params import available_parameter_sets
+
+#: Summary values printed after a run (all of them are in summary.json).
+HEADLINE = ("E_SI_kJ", "t_END_s", "W_DB_kJ", "W_DA_kJ", "E_KB_END_kJ", "max_crush_B_m", "delta_v_B_kmh", "HIC36",
+            "rib_deflection_mm", "P_joint_AIS3", "E_R_kJ")
 
 
 def register(subparsers) -> None:
@@ -102,12 +107,8 @@ def run(args: argparse.Namespace) -> int:
     atomic_write_json(args.out / "summary.json", summary)
     if not args.no_timeseries:
         atomic_write_parquet(args.out / "timeseries.parquet", result.timeseries)
-    width = max(len(k) for k in summary)
-    for key in ("E_SI_kJ", "t_END_s", "W_DB_kJ", "W_DA_kJ", "E_KB_END_kJ", "max_crush_B_m",
-                "delta_v_B_kmh", "HIC36", "rib_deflection_mm", "P_joint_AIS3", "E_R_kJ"):
-        if key in summary:
-            value = summary[key]
-            print(f"{key:<{width}}  {json.dumps(value) if value is None else f'{value:.4g}'}")
+    rows = [(key, summary[key]) for key in HEADLINE if key in summary]
+    print(tabulate(rows, tablefmt="plain", floatfmt=".4g", missingval="null"))
     if not summary["collision"]:
         print(f"note: {NO_COLLISION}; summary.json has collision: false", file=sys.stderr)
     print(f"wrote {args.out / 'summary.json'}" + ("" if args.no_timeseries else f" and {args.out / 'timeseries.parquet'}"))
