@@ -2,7 +2,7 @@
 
 :func:`animate` draws, frame by frame, the top view of both cars (car B's side zones filled by
 their crush c_Bs, grey where the crush is not defined, see
-:func:`sidecrash.plotting.defined_crush_m`), the dummy's head and torso inside the struck car,
+:func:`sidecrash.plotting.example.defined_crush_m`), the dummy's head and torso inside the struck car,
 and beside it the energy balance versus time with a moving time cursor; :func:`write_gif` writes
 it as an animated GIF (matplotlib's Pillow writer, no external programs). :func:`write_gif_page`
 wraps the GIF in a small HTML page, the form in which the Snakemake report shows it.
@@ -22,7 +22,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from . import plotting
+from .plotting import style as plot_style
+from .plotting.example import defined_crush_m, zone_coverage
 from .atomic import atomic_write, atomic_write_text
 from .units import M_PER_MM
 from .scenario import Scenario
@@ -102,13 +103,13 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
     setup = build_model(scenario)
     contact = setup.model.contact
     names = list(setup.struck.zone_names)
-    coverage = plotting.zone_coverage(scenario, timeseries)
-    crush = plotting.defined_crush_m(timeseries, coverage)
+    coverage = zone_coverage(scenario, timeseries)
+    crush = defined_crush_m(timeseries, coverage)
     index = frame_indices(timeseries, summary, frames)
-    t_ms = timeseries["t_s"].to_numpy(dtype=float) / plotting.S_PER_MS
+    t_ms = timeseries["t_s"].to_numpy(dtype=float) / plot_style.S_PER_MS
     deepest = max(float(np.nanmax(crush[[f"c_{z}_m" for z in names]].to_numpy(), initial=0.0)), 1e-3) / M_PER_MM
     norm = Normalize(0.0, deepest)
-    cmap = plt.get_cmap(plotting.CRUSH_CMAP)
+    cmap = plt.get_cmap(plot_style.CRUSH_CMAP)
 
     fig, (ax_top, ax_energy) = plt.subplots(1, 2, figsize=SIZE_ANIMATION, layout="constrained",
                                             gridspec_kw={"width_ratios": [1.25, 1.0]})
@@ -117,30 +118,30 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
 
     bounds = []
     for i in (index[0], index[-1]):
-        a, b = contact.outlines(plotting._pose(timeseries, "A", i), plotting._pose(timeseries, "B", i))
+        a, b = contact.outlines(plot_style.pose(timeseries, "A", i), plot_style.pose(timeseries, "B", i))
         bounds.append(shapely.union_all([a, b]).bounds)
-    m = plotting.TOP_VIEW_MARGIN_M
+    m = plot_style.TOP_VIEW_MARGIN_M
     ax_top.set_xlim(min(b[0] for b in bounds) - m, max(b[2] for b in bounds) + m)
     ax_top.set_ylim(min(b[1] for b in bounds) - m, max(b[3] for b in bounds) + m)
     ax_top.set_aspect("equal")
-    plotting._style(ax_top, "x [m]", "y [m]")
+    plot_style.style_axes(ax_top, "x [m]", "y [m]")
     bar = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=ax_top, shrink=0.8, pad=0.01)
     bar.set_label("zone crush $c_{Bs}$ [mm] (grey: not defined)")
 
     for column, label, colour in ENERGY_CURVES:
-        ax_energy.plot(t_ms, timeseries[column], lw=plotting.LINE_WIDTH, color=colour, label=label)
-    plotting._mark_t_end(ax_energy, summary)
+        ax_energy.plot(t_ms, timeseries[column], lw=plot_style.LINE_WIDTH, color=colour, label=label)
+    plot_style.mark_t_end(ax_energy, summary)
     ax_energy.set_xlim(0.0, t_ms[index[-1]])
-    plotting._style(ax_energy, "time $t$ [ms]", "energy [kJ]", "Energy balance")
+    plot_style.style_axes(ax_energy, "time $t$ [ms]", "energy [kJ]", "Energy balance")
     ax_energy.legend(fontsize="small", loc="center right")
-    cursor = ax_energy.axvline(0.0, color="k", lw=plotting.LINE_WIDTH)
+    cursor = ax_energy.axvline(0.0, color="k", lw=plot_style.LINE_WIDTH)
 
     zone_patches = [ax_top.add_patch(PolygonPatch(np.zeros((4, 2)), closed=True, edgecolor="k",
-                                                  lw=plotting.THIN_LINE_WIDTH)) for _ in names]
+                                                  lw=plot_style.THIN_LINE_WIDTH)) for _ in names]
     front_patch = ax_top.add_patch(PolygonPatch(np.zeros((4, 2)), closed=True, fill=False, edgecolor="tab:blue",
-                                                lw=plotting.LINE_WIDTH))
+                                                lw=plot_style.LINE_WIDTH))
     side_patch = ax_top.add_patch(PolygonPatch(np.zeros((4, 2)), closed=True, fill=False, edgecolor="tab:red",
-                                               lw=plotting.LINE_WIDTH))
+                                               lw=plot_style.LINE_WIDTH))
     dummy = {}
     if "u_head_m" in timeseries:
         dummy["head"] = ax_top.add_patch(Circle((0, 0), HEAD_RADIUS_m, color="tab:purple", zorder=5, label="head"))
@@ -150,7 +151,7 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
 
     def draw(k: int):
         i = int(index[k])
-        pose_a, pose_b = plotting._pose(timeseries, "A", i), plotting._pose(timeseries, "B", i)
+        pose_a, pose_b = plot_style.pose(timeseries, "A", i), plot_style.pose(timeseries, "B", i)
         outline_a, outline_b = contact.outlines(pose_a, pose_b)
         _, zones_b = contact.zone_polygons(pose_a, pose_b)
         for patch, zone, name in zip(zone_patches, zones_b, names):
@@ -213,7 +214,7 @@ def write_example_animation(timeseries_path: str | Path, summary_path: str | Pat
     return write_gif_page(gif_path, html_path, "The example collision, animated", caption)
 
 
-def quick_look(result, path: str | Path | None = None, dpi: int = plotting.DEFAULT_DPI):
+def quick_look(result, path: str | Path | None = None, dpi: int = plot_style.DEFAULT_DPI):
     """One-page summary of a run: energies, zone crush, dummy loads and the top view at t_END.
 
     Parameters
@@ -232,62 +233,62 @@ def quick_look(result, path: str | Path | None = None, dpi: int = plotting.DEFAU
     import matplotlib.pyplot as plt
 
     ts, summary = result.timeseries, result.summary
-    t = ts["t_s"].to_numpy(dtype=float) / plotting.S_PER_MS
-    coverage = plotting.zone_coverage(result.scenario, ts)
-    crush = plotting.defined_crush_m(ts, coverage)
+    t = ts["t_s"].to_numpy(dtype=float) / plot_style.S_PER_MS
+    coverage = zone_coverage(result.scenario, ts)
+    crush = defined_crush_m(ts, coverage)
     fig, axes = plt.subplots(2, 2, figsize=(12.0, 8.0), layout="constrained")
     ax = axes[0, 0]
     for column, label, colour in ENERGY_CURVES:
-        ax.plot(t, ts[column], color=colour, lw=plotting.LINE_WIDTH, label=label)
-    plotting._mark_t_end(ax, summary)
-    plotting._style(ax, "time $t$ [ms]", "energy [kJ]", f"Energies: E_SI = {summary.get('E_SI_kJ', float('nan')):.1f} kJ")
+        ax.plot(t, ts[column], color=colour, lw=plot_style.LINE_WIDTH, label=label)
+    plot_style.mark_t_end(ax, summary)
+    plot_style.style_axes(ax, "time $t$ [ms]", "energy [kJ]", f"Energies: E_SI = {summary.get('E_SI_kJ', float('nan')):.1f} kJ")
     ax.legend(fontsize="small")
     ax = axes[0, 1]
     for k, zone in enumerate(coverage.attrs["width_m"]):
         values = crush[f"c_{zone}_m"].to_numpy(dtype=float)
         if np.isfinite(values).any() and np.nanmax(values) > 0:
-            ax.plot(t, values / M_PER_MM, lw=plotting.LINE_WIDTH,
-                    ls=plotting.ZONE_LINESTYLES[k % len(plotting.ZONE_LINESTYLES)], label=zone)
-    plotting._mark_t_end(ax, summary)
-    plotting._style(ax, "time $t$ [ms]", "crush $c_{Bs}$ [mm]",
-                    f"Side-zone crush (where covered >= {plotting.MIN_COVERED_FRACTION:.0%})")
+            ax.plot(t, values / M_PER_MM, lw=plot_style.LINE_WIDTH,
+                    ls=plot_style.ZONE_LINESTYLES[k % len(plot_style.ZONE_LINESTYLES)], label=zone)
+    plot_style.mark_t_end(ax, summary)
+    plot_style.style_axes(ax, "time $t$ [ms]", "crush $c_{Bs}$ [mm]",
+                    f"Side-zone crush (where covered >= {plot_style.MIN_COVERED_FRACTION:.0%})")
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize="small", title="zone")
     ax = axes[1, 0]
     if "rib_deflection_mm" in ts:
-        ax.plot(t, ts["rib_deflection_mm"], color="tab:purple", lw=plotting.LINE_WIDTH, label="rib deflection [mm]")
-        ax.plot(t, ts["a_head_g"], color="tab:green", lw=plotting.LINE_WIDTH, label="head acceleration [g]")
+        ax.plot(t, ts["rib_deflection_mm"], color="tab:purple", lw=plot_style.LINE_WIDTH, label="rib deflection [mm]")
+        ax.plot(t, ts["a_head_g"], color="tab:green", lw=plot_style.LINE_WIDTH, label="head acceleration [g]")
         ax.legend(fontsize="small")
         title = (f"Dummy: HIC36 = {summary.get('HIC36', float('nan')):.0f}, rib "
                  f"{summary.get('rib_deflection_mm', float('nan')):.1f} mm")
     else:
         title = "Dummy: not simulated (occupant.enabled = false)"
-    plotting._mark_t_end(ax, summary)
-    plotting._style(ax, "time $t$ [ms]", "value", title)
+    plot_style.mark_t_end(ax, summary)
+    plot_style.style_axes(ax, "time $t$ [ms]", "value", title)
     ax = axes[1, 1]
     i = int(np.argmin(np.abs(ts["t_s"].to_numpy() - (summary.get("t_END_s") if np.isfinite(summary.get("t_END_s", np.nan))
                                                      else ts["t_s"].iloc[-1]))))
     from .simulation import build_model
 
     contact = build_model(result.scenario).model.contact
-    pose_a, pose_b = plotting._pose(ts, "A", i), plotting._pose(ts, "B", i)
+    pose_a, pose_b = plot_style.pose(ts, "A", i), plot_style.pose(ts, "B", i)
     outline_a, outline_b = contact.outlines(pose_a, pose_b)
     zones_a, zones_b = contact.zone_polygons(pose_a, pose_b)
     for zone in zones_b:
-        plotting._draw_polygon(ax, zone, facecolor="0.85", edgecolor="k", lw=plotting.THIN_LINE_WIDTH)
-    plotting._draw_polygon(ax, outline_a, fill=False, edgecolor="tab:blue", lw=plotting.LINE_WIDTH)
-    plotting._draw_polygon(ax, outline_b, fill=False, edgecolor="tab:red", lw=plotting.LINE_WIDTH)
+        plot_style.draw_polygon(ax, zone, facecolor="0.85", edgecolor="k", lw=plot_style.THIN_LINE_WIDTH)
+    plot_style.draw_polygon(ax, outline_a, fill=False, edgecolor="tab:blue", lw=plot_style.LINE_WIDTH)
+    plot_style.draw_polygon(ax, outline_b, fill=False, edgecolor="tab:red", lw=plot_style.LINE_WIDTH)
     import shapely
 
     x0, y0, x1, y1 = shapely.union_all([outline_a, outline_b]).bounds
-    m = plotting.TOP_VIEW_MARGIN_M
+    m = plot_style.TOP_VIEW_MARGIN_M
     ax.set_xlim(x0 - m, x1 + m)
     ax.set_ylim(y0 - m, y1 + m)
     ax.set_aspect("equal")
-    plotting._style(ax, "x [m]", "y [m]", f"Top view at t = {t[i]:.1f} ms (A blue, B red)")
+    plot_style.style_axes(ax, "x [m]", "y [m]", f"Top view at t = {t[i]:.1f} ms (A blue, B red)")
     fig.suptitle("sidecrash quick look: " + ", ".join(
         f"{k} {v}" for k, v in (("m_A", f"{result.scenario['striking'].get('mass_kg') or 'set'} kg"),
                                 ("v_A", f"{result.scenario['striking']['speed_kmh']:g} km/h"))))
     if path is None:
         return fig
-    return plotting.save_figure(fig, path, dpi)
+    return plot_style.save_figure(fig, path, dpi)

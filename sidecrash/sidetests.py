@@ -171,7 +171,7 @@ def plot_side_tests(comparison: pd.DataFrame, path: str | Path, dpi: int = 150) 
     tick), the model as a dot with the stand-in face sensitivity as an error bar (the values
     with the face half and twice as stiff); a hollow dot marks a stand-in-sensitive quantity.
     """
-    from .plotting import plt, save_figure
+    from .plotting.style import plt, save_figure
 
     rows = comparison.loc[np.isfinite(comparison["published_low"].to_numpy(dtype=float))].reset_index(drop=True)
     if rows.empty:
@@ -212,7 +212,7 @@ def plot_field_risk(simulations: pd.DataFrame, path: str | Path, published: Mapp
     test's Delta-V range and the 15 mph mark of the field statistics, all labelled as field data
     (not calibration targets; the field risk counts every body region, the model head and torso).
     """
-    from .plotting import plt, save_figure
+    from .plotting.style import plt, save_figure
     from .study import STATUS_COLUMN, STATUS_OK
 
     published = load_published() if published is None else published

@@ -535,7 +535,7 @@ def write_sufficiency(simulations_path: str | Path, fit: Mapping[str, Any], outp
 def plot_risk_bands(bands: pd.DataFrame, coefficients: pd.DataFrame | None, path: str | Path, dpi: int = 150) -> Path:
     """Figure: each fitted risk curve as its median with 50 % and 90 % bands over the draws,
     beside the deterministic fit (drawn over its own data span only)."""
-    from .plotting import plt, save_figure
+    from .plotting.style import plt, save_figure
 
     pairs = list(bands.groupby(["region", "ais_level"], sort=True))
     fig, axes = plt.subplots(1, len(pairs), figsize=(3.2 * len(pairs), 3.4), squeeze=False, sharey=True)
@@ -562,7 +562,7 @@ def plot_risk_bands(bands: pd.DataFrame, coefficients: pd.DataFrame | None, path
 
 def plot_sensitivity(table: pd.DataFrame, path: str | Path, dpi: int = 150) -> Path:
     """Figure: first-order and total Sobol indices with their bootstrap intervals, per output."""
-    from .plotting import plt, save_figure
+    from .plotting.style import plt, save_figure
 
     outputs = list(dict.fromkeys(table["output"]))
     fig, axes = plt.subplots(1, len(outputs), figsize=(2.6 * len(outputs), 4.6), squeeze=False, sharey=True)
@@ -587,7 +587,7 @@ def plot_sensitivity(table: pd.DataFrame, path: str | Path, dpi: int = 150) -> P
 
 def plot_sufficiency(simulations: pd.DataFrame, tests: pd.DataFrame, path: str | Path, dpi: int = 150) -> Path:
     """Figure: torso AIS3+ risk against E_SI coloured by the mass ratio, with the F-test result."""
-    from .plotting import plt, save_figure
+    from .plotting.style import plt, save_figure
     from .study import STATUS_COLUMN, STATUS_OK
 
     ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK]

@@ -51,14 +51,14 @@ def test_no_fitted_line_beyond_the_data(region):
             assert bands and max(b.get_x() + b.get_width() for b in bands) >= ax.get_xlim()[1] - 1e-6
             assert any(t.get_text() == "no model data" for t in ax.texts)
     assert curves == len(coefficients.loc[coefficients["region"] == region])
-    assert any(t.get_text() == plotting.NO_DATA_LABEL for t in fig.legends[0].get_texts())
+    assert any(t.get_text() == plotting.style.NO_DATA_LABEL for t in fig.legends[0].get_texts())
 
 
 def test_study_points_are_coloured_by_mass_ratio():
     simulations, coefficients = _study()
     for fig in (plotting.fig17a_energy_shares(simulations), plotting.fig17b_zone_shares(simulations),
                 plotting.fig_risk(simulations, coefficients, "torso")):
-        bars = [ax for ax in fig.axes if ax.get_ylabel() == plotting.MASS_RATIO_LABEL]
+        bars = [ax for ax in fig.axes if ax.get_ylabel() == plotting.study.MASS_RATIO_LABEL]
         assert len(bars) == 1
         scatters = [c for ax in fig.axes for c in ax.collections if isinstance(c, PathCollection)]
         coloured = [c for c in scatters if c.get_array() is not None]
@@ -94,7 +94,7 @@ def test_zone_crush_is_defined_only_where_covered(default_result):
     widths = coverage.attrs["width_m"]
     final = {z: coverage[f"w_max_{z}_m"].iloc[-1] / widths[z] for z in widths}
     # the striking car's front (1.8 m wide, centred on B3) covers the front door, only the edge of the wing
-    assert final["B3"] == pytest.approx(1.0, abs=1e-6) and final["B1"] < plotting.MIN_COVERED_FRACTION
+    assert final["B3"] == pytest.approx(1.0, abs=1e-6) and final["B1"] < plotting.style.MIN_COVERED_FRACTION
     assert final["B7"] == 0.0
     crush = plotting.defined_crush_m(ts, coverage)
     assert np.isnan(crush["c_B1_m"]).all() and np.isnan(crush["c_B7_m"]).all()
@@ -112,7 +112,7 @@ def test_crush_contour_shows_every_zone(default_result):
         return np.nanmax(x) - np.nanmin(x)
 
     lines = [line for line in ax.get_lines() if isinstance(line, Line2D) and spread(line) > 0]
-    assert len(lines) == len(plotting.CONTOUR_FRACTIONS) + 2
+    assert len(lines) == len(plotting.style.CONTOUR_FRACTIONS) + 2
     lo, hi = sorted(ax.get_xlim())
     u = np.concatenate([np.asarray(line.get_xdata(), float) for line in lines])
     assert lo <= np.nanmin(u) and np.nanmax(u) <= hi

@@ -1,15 +1,15 @@
-"""Snakemake script of rule plot_study: Figs. 17a, 17b, 18, 19 (sidecrash.plotting).
+"""Snakemake script of rule plot_study: Figs. 17a, 17b, 18, 19 (sidecrash.plotting.study).
 
 Figs. 18-19 also show the crash tests with their fit and the cited literature reference marks.
 """
 import logging
 
-from sidecrash import plotting
+from sidecrash.plotting.study import plot_study
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
 logging.captureWarnings(True)
 
-plotting.plot_study(
+plot_study(
     simulations_path=snakemake.input.simulations,
     coefficients_path=snakemake.input.coefficients,
     outputs=dict(snakemake.output.items()),

@@ -1,0 +1,376 @@
+"""Figures of the study (from ``results/simulations.parquet`` and the fitted coefficients).
+
+* :func:`fig17a_energy_shares` - energy balance at t_END as % of E_SI versus E_SI: E_KB*,
+  W_DB, W_DA and the dissipated work W_TAB + W_FA + W_FB (inter-body friction and tyres; the
+  numerical remainder E_R is not included).
+* :func:`fig17b_zone_shares` - the work of each struck-car zone W_DB_Bs as % of E_SI versus E_SI.
+* :func:`fig_risk` - per-scenario risks (points coloured by the mass ratio) and the fitted
+  eq.-27 curves over their data span, one panel per AIS level (Fig. 18 torso, Fig. 19 head); with the configured crash tests (dark squares) and
+  their own eq.-27 fit (dark dashed), and the literature values the paper cites (refs. [22] and
+  [28]) as reference marks of their own (blue stars and hatched boxes, labelled "not a
+  measurement").
+
+The points are coloured by the mass ratio m_A/m_B (colour bar). Fitted curves are drawn only
+over the E_SI their data span; beyond, a shaded "no model data" band and no line.
+:func:`plot_study` writes the figures named in its outputs (the workflow's entry point).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
+
+from .. import riskfit
+from ..columns import ok_rows
+from ..errors import InputError
+from .style import (CROSSOVER_kJ, CURVE_POINTS, DEFAULT_DPI, EXPERIMENT_COLOUR, LINE_WIDTH, MARKER_SIZE, MASS_CMAP,
+                    MODEL_CURVE_COLOUR, NO_DATA_ALPHA, NO_DATA_COLOUR, NO_DATA_LABEL, PERCENT, REFERENCE_COLOUR,
+                    REFERENCE_LABEL_OFFSET, REFERENCE_MARKER, REFERENCE_MARKER_SIZE, RISK_FIGURE_HEIGHT, SIZE_ONE,
+                    SIZE_THREE, SIZE_TWO, THIN_LINE_WIDTH, ZONE_MIN_SHARE, plt, save_figure, style_axes, zones_of)
+
+__all__ = ["STUDY_FIGURES", "energy_shares", "fig17a_energy_shares", "fig17b_zone_shares", "fig_risk", "plot_study"]
+
+#: Names of the study figures (output keys of :func:`plot_study`).
+STUDY_FIGURES = ("fig17a_energy_shares", "fig17b_zone_shares", "fig18_torso_risk", "fig19_head_risk")
+
+
+def _ok(simulations: pd.DataFrame) -> pd.DataFrame:
+    rows = ok_rows(simulations)
+    if rows.empty:
+        raise InputError("simulations", "no successful scenario", "at least one row with status ok")
+    return rows.sort_values("E_SI_kJ", kind="stable")
+
+
+def energy_shares(simulations: pd.DataFrame) -> pd.DataFrame:
+    """Energy-balance components at t_END as % of E_SI, per successful scenario.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``E_SI_kJ`` [kJ] and the shares [%] ``E_KB_star``, ``W_DB``, ``W_DA`` and
+        ``dissipated`` (= W_TAB + W_FA + W_FB), sorted by E_SI.
+    """
+    rows = _ok(simulations)
+    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    e_kb = (rows["E_KB_END_kJ"] - rows["E_KB0_kJ"]).to_numpy(dtype=float)
+    dissipated = (rows["W_TAB_kJ"] + rows["W_FA_kJ"] + rows["W_FB_kJ"]).to_numpy(dtype=float)
+    return pd.DataFrame({
+        "E_SI_kJ": e_si,
+        "E_KB_star": PERCENT * e_kb / e_si,
+        "W_DB": PERCENT * rows["W_DB_kJ"].to_numpy(dtype=float) / e_si,
+        "W_DA": PERCENT * rows["W_DA_kJ"].to_numpy(dtype=float) / e_si,
+        "dissipated": PERCENT * dissipated / e_si,
+    })
+
+
+def _striking_mass(simulations: pd.DataFrame) -> np.ndarray:
+    """Mass ratio m_A / m_B [-] of the successful rows in E_SI order, the colour of the study's
+    points: it sets the share of E_KB* at equal E_SI whichever car's mass the grid varies (NaN
+    when the masses are not recorded; a null mass is the parameter set's)."""
+    from ..uncertainty import mass_ratio
+
+    rows = _ok(simulations)
+    if "striking_mass_kg" not in rows or "struck_mass_kg" not in rows:
+        return np.full(len(rows), np.nan)
+    return mass_ratio(rows)
+
+
+def _mass_norm(mass: np.ndarray):
+    """Colour normalisation of the mass ratio (a 0.01 span for a single ratio)."""
+    from matplotlib.colors import Normalize
+
+    finite = mass[np.isfinite(mass)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    return Normalize(lo - 0.005, hi + 0.005) if hi <= lo else Normalize(lo, hi)
+
+
+def _mass_colorbar(fig, axes, norm) -> None:
+    from matplotlib.cm import ScalarMappable
+
+    bar = fig.colorbar(ScalarMappable(norm=norm, cmap=MASS_CMAP), ax=axes, shrink=0.9, pad=0.02)
+    bar.set_label(MASS_RATIO_LABEL)
+
+
+#: Colour-bar label of the study's points.
+MASS_RATIO_LABEL = "mass ratio $m_A/m_B$ [-]"
+
+
+def fig17a_energy_shares(simulations: pd.DataFrame) -> Figure:
+    """Fig. 17a: energy-balance components at t_END as % of E_SI versus E_SI.
+
+    One panel per component (E_KB*, W_DB, W_DA, dissipated work), points coloured by the
+    mass ratio m_A/m_B (colour bar); the title counts the scenarios below and above the
+    paper's 90 kJ crossover where E_KB* > W_DB, so a contradiction of the paper is visible.
+    """
+    shares = energy_shares(simulations)
+    mass = _striking_mass(simulations)
+    norm = _mass_norm(mass)
+    labels = {
+        "E_KB_star": "$E_{KB}^*$ kinetic energy gained by car B",
+        "W_DB": "$W_{DB}$ deformation work, car B side",
+        "W_DA": "$W_{DA}$ deformation work, car A front",
+        "dissipated": "$W_{TAB}+W_{FA}+W_{FB}$ friction between cars, tyres",
+    }
+    fig, axes = plt.subplots(2, 2, figsize=(10.0, 7.4), layout="constrained", sharex=True)
+    e_si = shares["E_SI_kJ"].to_numpy()
+    for ax, (column, label) in zip(axes.flat, labels.items()):
+        ax.scatter(e_si, shares[column], s=MARKER_SIZE, c=mass, cmap=MASS_CMAP, norm=norm, edgecolors="0.2",
+                   linewidths=0.3)
+        ax.axhline(PERCENT / 2, color="0.5", lw=THIN_LINE_WIDTH, ls=":")
+        if column in ("E_KB_star", "W_DB"):
+            ax.axvline(CROSSOVER_kJ, color="tab:red", lw=THIN_LINE_WIDTH, ls="--")
+            ax.annotate("paper: crossover at 90 kJ", (CROSSOVER_kJ, 0.02), xycoords=("data", "axes fraction"),
+                        xytext=(3, 0), textcoords="offset points", fontsize="small", color="tab:red")
+        style_axes(ax, "side impact energy $E_{SI}$ [kJ]", "share of $E_{SI}$ [%]", label)
+        ax.title.set_fontsize("medium")
+        ax.set_ylim(bottom=0)
+    _mass_colorbar(fig, axes, norm)
+    kb, db = shares["E_KB_star"].to_numpy(), shares["W_DB"].to_numpy()
+    below, above = e_si < CROSSOVER_kJ, e_si > CROSSOVER_kJ
+    verdict = (f"E_KB* > W_DB in {int((kb > db)[below].sum())} of {int(below.sum())} scenarios below 90 kJ "
+               f"(paper: all); W_DB > E_KB* in {int((db > kb)[above].sum())} of {int(above.sum())} above")
+    fig.suptitle(f"Energy balance at $t_{{END}}$ (Fig. 17a)\n{verdict}", fontsize="medium")
+    return fig
+
+
+def fig17b_zone_shares(simulations: pd.DataFrame) -> Figure:
+    """Fig. 17b: deformation work of each struck-car zone W_DB_Bs as % of E_SI versus E_SI.
+
+    One panel per zone with work (the others are named in the title), points coloured by the
+    mass ratio m_A/m_B, common axes.
+    """
+    rows = _ok(simulations)
+    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    mass = _striking_mass(simulations)
+    norm = _mass_norm(mass)
+    zones = zones_of(rows)
+    shares = {z: PERCENT * rows[f"W_DB_{z}_kJ"].to_numpy(dtype=float) / e_si for z in zones}
+    active = [z for z in zones if np.nanmax(shares[z]) > PERCENT * ZONE_MIN_SHARE] or zones
+    idle = [z for z in zones if z not in active]
+    ncol = min(4, len(active))
+    nrow = int(np.ceil(len(active) / ncol))
+    # Same axes limits everywhere, tick labels on every panel (a panel may have none below it).
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.2 * ncol + 1.4, 2.9 * nrow + 0.8), layout="constrained",
+                             squeeze=False)
+    span = float(np.ptp(e_si)) or 1.0
+    top = max(float(np.nanmax(shares[z])) for z in active)
+    for ax, zone in zip(axes.flat, active):
+        ax.scatter(e_si, shares[zone], s=MARKER_SIZE * 0.8, c=mass, cmap=MASS_CMAP, norm=norm, edgecolors="0.2",
+                   linewidths=0.3)
+        style_axes(ax, "$E_{SI}$ [kJ]", "$W_{DB,s}$ / $E_{SI}$ [%]", f"zone {zone}")
+        ax.set_ylim(0, 1.05 * top)
+        ax.set_xlim(float(e_si.min()) - 0.05 * span, float(e_si.max()) + 0.05 * span)
+    for ax in list(axes.flat)[len(active):]:
+        ax.set_visible(False)
+    _mass_colorbar(fig, axes, norm)
+    title = "Deformation work per side zone at $t_{END}$ (Fig. 17b)"
+    if idle:
+        title += f"\nzones with no work in any scenario (not shown): {', '.join(idle)}"
+    fig.suptitle(title, fontsize="medium")
+    return fig
+
+
+def _risk_rows(frame: pd.DataFrame | None, column: str) -> tuple[np.ndarray, np.ndarray]:
+    """E_SI [kJ] and risk [-] of the successful rows with both finite (crash tests)."""
+    if frame is None or frame.empty or column not in frame.columns:
+        return np.array([]), np.array([])
+    rows = ok_rows(frame)
+    e_si, risk = rows["E_SI_kJ"].to_numpy(dtype=float), rows[column].to_numpy(dtype=float)
+    keep = np.isfinite(e_si) & np.isfinite(risk)
+    return e_si[keep], risk[keep]
+
+
+def _coefficient_row(coefficients: pd.DataFrame | None, region: str, level: int):
+    if coefficients is None or coefficients.empty:
+        return None
+    match = coefficients.loc[(coefficients["region"] == region) & (coefficients["ais_level"].astype(int) == int(level))]
+    return None if match.empty else match.iloc[0]
+
+
+def _draw_experiments(ax, experiments: pd.DataFrame | None, coefficients: pd.DataFrame | None,
+                      region: str, level: int, lo: float, hi: float) -> None:
+    """Crash tests (dark squares, hollow outside the fit interval) and their fitted curve (dashed)."""
+    e_si, risk = _risk_rows(experiments, riskfit.risk_column(region, level))
+    row = _coefficient_row(coefficients, region, level)
+    fitted = row is not None and len(riskfit.fitted_rows(pd.DataFrame([row]))) == 1
+    if e_si.size:
+        label = f"crash tests (n = {e_si.size})"
+        if row is not None and not fitted:
+            label += f", no eq.-27 fit: {str(row.get('status', 'not fitted')).replace('_', ' ')}"
+        inside = (e_si >= lo) & (e_si <= hi)
+        ax.scatter(e_si[inside], PERCENT * risk[inside], s=MARKER_SIZE, marker="s", color=EXPERIMENT_COLOUR, label=label)
+        if (~inside).any():
+            ax.scatter(e_si[~inside], PERCENT * risk[~inside], s=MARKER_SIZE, marker="s", facecolors="none",
+                       edgecolors=EXPERIMENT_COLOUR, label="crash tests outside fit interval" if inside.any() else label)
+    if fitted:
+        e_lo = max(lo, float(e_si.min())) if e_si.size else lo
+        e_hi = min(hi, float(e_si.max())) if e_si.size else hi
+        curve_e = np.linspace(e_lo, e_hi, CURVE_POINTS)
+        ax.plot(curve_e, PERCENT * riskfit.logit_risk(row["a"], row["b"], curve_e), color=EXPERIMENT_COLOUR, lw=LINE_WIDTH,
+                ls="--", label=f"crash tests, eq. 27: a = {row['a']:.3g}, b = {row['b']:.3g} 1/kJ (n = {int(row['n'])})")
+
+
+def _draw_marks(ax, marks: pd.DataFrame | None, coefficients: pd.DataFrame, region: str, level: int,
+                curve_e: np.ndarray) -> None:
+    """Cited literature reference marks (hollow blue stars / hatched boxes, legend from the data)."""
+    if marks is None or marks.empty:
+        return
+    rows = marks.loc[(marks["panel_region"] == region) & (marks["ais_level"].astype(int) == int(level))]
+    joint_drawn = False
+    for mark in rows.to_dict(orient="records"):
+        e_lo, e_hi = float(mark["E_SI_low_kJ"]), float(mark["E_SI_high_kJ"])
+        r_lo, r_hi = PERCENT * float(mark["risk_low"]), PERCENT * float(mark["risk_high"])
+        label = str(mark["label"])
+        if mark["quantity"] != region:
+            label += f" [{mark['quantity']} risk]"
+        if mark["mark"] == "interval" and (e_hi > e_lo or r_hi > r_lo):
+            ax.add_patch(Rectangle((e_lo, r_lo), e_hi - e_lo, r_hi - r_lo, facecolor="none", edgecolor=REFERENCE_COLOUR,
+                                   hatch="////", lw=THIN_LINE_WIDTH * 1.5, label=label))
+            anchor = (e_hi, r_hi)
+        else:
+            ax.scatter([0.5 * (e_lo + e_hi)], [0.5 * (r_lo + r_hi)], s=REFERENCE_MARKER_SIZE, marker=REFERENCE_MARKER,
+                       facecolors="none", edgecolors=REFERENCE_COLOUR, linewidths=LINE_WIDTH * 0.7, label=label, zorder=5)
+            anchor = (0.5 * (e_lo + e_hi), 0.5 * (r_lo + r_hi))
+        ax.annotate(f"[{int(mark['reference'])}]", anchor, xytext=REFERENCE_LABEL_OFFSET, textcoords="offset points",
+                    fontsize="x-small", color=REFERENCE_COLOUR)
+        if mark["quantity"] == "joint" and not joint_drawn:
+            head, torso = _coefficient_row(coefficients, "head", level), _coefficient_row(coefficients, "torso", level)
+            if head is not None and torso is not None:
+                joint = 1.0 - (1.0 - riskfit.logit_risk(head["a"], head["b"], curve_e)) * (
+                    1.0 - riskfit.logit_risk(torso["a"], torso["b"], curve_e))
+                ax.plot(curve_e, PERCENT * joint, color=MODEL_CURVE_COLOUR, lw=LINE_WIDTH / 2, ls="-.",
+                        label=f"model, joint AIS{level}+ (eq. 28 of the head and torso curves)")
+                joint_drawn = True
+
+
+def fig_risk(simulations: pd.DataFrame, coefficients: pd.DataFrame, region: str,
+             levels: Sequence[int] | None = None, figure_number: str = "",
+             experiments: pd.DataFrame | None = None, experiment_coefficients: pd.DataFrame | None = None,
+             marks: pd.DataFrame | None = None) -> Figure:
+    """Risk versus E_SI: model scenarios, crash tests, cited reference marks, eq.-27 curves.
+
+    Parameters
+    ----------
+    simulations : pandas.DataFrame
+        The study table.
+    coefficients : pandas.DataFrame
+        The fitted coefficients (:func:`sidecrash.riskfit.fit_coefficients`).
+    region : str
+        ``head`` or ``torso``.
+    levels : sequence of int, optional
+        AIS levels (default: every level fitted for the region), one panel each.
+    figure_number : str
+        Paper figure number for the title (``"18"``).
+    experiments : pandas.DataFrame, optional
+        Crash tests (:func:`sidecrash.study.experiments_table`): dark squares.
+    experiment_coefficients : pandas.DataFrame, optional
+        Their eq.-27 fit (:func:`sidecrash.riskfit.fit_coefficients_experiments`): a dark
+        dashed curve where fitted; the legend says why not otherwise.
+    marks : pandas.DataFrame, optional
+        Cited literature reference marks (:func:`sidecrash.literature.place_reference_points`):
+        hollow blue stars (a single E_SI and risk) or hatched blue boxes (ranges), with the
+        data file's legend text, which says they are not measurements; a joint-risk mark comes
+        with the model's joint curve of eq. 28 for comparison.
+
+    Notes
+    -----
+    Model points are coloured by the mass ratio m_A/m_B (colour bar; hollow grey: outside the
+    fit window); the model's curve (dark red) is drawn only over the E_SI its fitted scenarios
+    span, and the E_SI ranges beyond are shaded "no model data" with no line in them. The
+    legend, common to the panels, sits below them.
+    """
+    rows = _ok(simulations)
+    fitted = coefficients.loc[coefficients["region"] == region]
+    if levels is None:
+        levels = sorted(fitted["ais_level"].astype(int))
+    if not levels:
+        raise InputError("region", region, "a region with fitted coefficients")
+    width = (SIZE_ONE if len(levels) == 1 else (SIZE_TWO if len(levels) == 2 else SIZE_THREE))[0]
+    fig, axes = plt.subplots(1, len(levels), figsize=(width + 1.0, RISK_FIGURE_HEIGHT), layout="constrained",
+                             squeeze=False, sharey=True)
+    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    mass = _striking_mass(simulations)
+    norm = _mass_norm(mass)
+    x_right = float(np.nanmax(e_si))
+    if marks is not None and not marks.empty:
+        x_right = max(x_right, float(marks["E_SI_high_kJ"].max()))
+    e_exp, _ = _risk_rows(experiments, riskfit.risk_column(region, levels[0]))
+    if e_exp.size:
+        x_right = max(x_right, float(e_exp.max()))
+    x_right *= 1.15
+    for ax, level in zip(axes[0], levels):
+        row = fitted.loc[fitted["ais_level"] == level].iloc[0]
+        lo, hi = float(row["E_SI_min_kJ"]), float(row["E_SI_max_kJ"])
+        risk = rows[riskfit.risk_column(region, level)].to_numpy(dtype=float)
+        inside = (e_si >= lo) & (e_si <= hi)
+        ax.scatter(e_si[inside], PERCENT * risk[inside], s=MARKER_SIZE, c=mass[inside], cmap=MASS_CMAP, norm=norm,
+                   edgecolors="0.2", linewidths=0.3, label="model scenarios (colour: mass ratio)", zorder=3)
+        if (~inside).any():
+            ax.scatter(e_si[~inside], PERCENT * risk[~inside], s=MARKER_SIZE, facecolors="none",
+                       edgecolors="0.45", label="model scenarios outside the fit window", zorder=3)
+        d_lo = float(row.get("E_SI_data_min_kJ", e_si[inside].min()))
+        d_hi = float(row.get("E_SI_data_max_kJ", e_si[inside].max()))
+        curve_e = np.linspace(d_lo, d_hi, CURVE_POINTS)
+        label = (f"model, eq. 27 over its data {d_lo:.0f}-{d_hi:.0f} kJ")
+        ax.plot(curve_e, PERCENT * riskfit.logit_risk(row["a"], row["b"], curve_e), color=MODEL_CURVE_COLOUR,
+                lw=LINE_WIDTH, label=label, zorder=4)
+        ax.axvspan(0.0, d_lo, color=NO_DATA_COLOUR, alpha=NO_DATA_ALPHA, lw=0, label=NO_DATA_LABEL, zorder=0)
+        ax.axvspan(d_hi, x_right, color=NO_DATA_COLOUR, alpha=NO_DATA_ALPHA, lw=0, zorder=0)
+        ax.annotate("no model data", (0.5 * (d_hi + x_right), 0.97), xycoords=("data", "axes fraction"),
+                    ha="center", va="top", fontsize="small", color="0.3")
+        _draw_experiments(ax, experiments, experiment_coefficients, region, level, lo, hi)
+        _draw_marks(ax, marks, coefficients, region, level, curve_e)
+        style_axes(ax, "side impact energy $E_{SI}$ [kJ]", f"{region} injury risk [%]",
+               f"{region} AIS{level}+: a = {row['a']:.3g}, b = {row['b']:.3g} 1/kJ")
+        ax.title.set_fontsize("medium")
+        ax.set_xlim(0.0, x_right)
+        ax.set_ylim(0, PERCENT)
+    _mass_colorbar(fig, axes, norm)
+    handles, labels = {}, []
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            if label not in handles:
+                handles[label] = handle
+                labels.append(label)
+    fig.legend([handles[k] for k in labels], labels, loc="outside lower center", ncol=2, fontsize="small")
+    title = f"{region.capitalize()} injury risk versus side impact energy"
+    fig.suptitle(f"{title} (Fig. {figure_number})" if figure_number else title)
+    return fig
+
+
+
+def plot_study(simulations_path: str | Path, coefficients_path: str | Path, outputs: Mapping[str, str | Path],
+               dpi: int = DEFAULT_DPI, experiments_path: str | Path | None = None,
+               experiment_coefficients_path: str | Path | None = None,
+               marks_path: str | Path | None = None) -> None:
+    """Write the study figures named in ``outputs`` (keys from :data:`STUDY_FIGURES`).
+
+    The risk figures (18, 19) also show the crash tests of ``experiments_path`` with their fit
+    (``experiment_coefficients_path``) and the cited reference marks of ``marks_path``
+    (:func:`sidecrash.literature.write_reference_marks`), each when given.
+    """
+    from .. import literature
+
+    unknown = sorted(set(outputs) - set(STUDY_FIGURES))
+    if unknown:
+        raise InputError("outputs", unknown, "figure names from: " + ", ".join(STUDY_FIGURES))
+    simulations = pd.read_parquet(simulations_path)
+    coefficients = riskfit.read_coefficients(coefficients_path)
+    experiments = None if experiments_path is None else pd.read_parquet(experiments_path)
+    experiment_coefficients = (None if experiment_coefficients_path is None
+                               else riskfit.read_coefficients(experiment_coefficients_path))
+    marks = None if marks_path is None else literature.read_reference_marks(marks_path)
+    extra = dict(experiments=experiments, experiment_coefficients=experiment_coefficients, marks=marks)
+    makers = {
+        "fig17a_energy_shares": lambda: fig17a_energy_shares(simulations),
+        "fig17b_zone_shares": lambda: fig17b_zone_shares(simulations),
+        "fig18_torso_risk": lambda: fig_risk(simulations, coefficients, "torso", figure_number="18", **extra),
+        "fig19_head_risk": lambda: fig_risk(simulations, coefficients, "head", figure_number="19", **extra),
+    }
+    for name, path in outputs.items():
+        save_figure(makers[name](), path, dpi)
+
