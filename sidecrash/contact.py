@@ -71,7 +71,7 @@ import shapely
 
 from .vehicle import Vehicle
 
-__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS", "AREA_EPS_m2"]
+__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS", "AREA_EPS_m2", "place"]
 
 #: Grid points of the tabulated series characteristics [-].
 _TABLE_POINTS = 4001
@@ -200,6 +200,22 @@ class SeriesTable:
             ratio_a = np.where(unloading, np.where(touching, e_a / elastic, 0.0), ratio_a)
             ratio_b = np.where(unloading, np.where(touching, e_b / elastic, 0.0), ratio_b)
         return f, c_a, c_b, ratio_a, ratio_b
+
+
+def place(local_m: np.ndarray, x_c: float, y_c: float, psi: float) -> np.ndarray:
+    """Points in a car's frame (relative to its CG, local axes) [m] -> global coordinates [m].
+
+    Parameters
+    ----------
+    local_m : ndarray (..., 2)
+        Points or rings relative to the CG in the car's axes [m].
+    x_c, y_c : float
+        Global CG position [m].
+    psi : float
+        Heading [rad].
+    """
+    c, s = np.cos(psi), np.sin(psi)
+    return local_m @ np.array([[c, s], [-s, c]]) + np.array([x_c, y_c])
 
 
 #: Series tables kept per process (see :meth:`SeriesTable.build`) [-].
@@ -366,6 +382,14 @@ class ContactModel:
         Velocity term of eq. 7 per unit contact width [N s/m^2] (0 in the paper).
     struck_side_sign : float
         +1 when the struck car is hit on its left side, -1 on its right side.
+
+    Attributes
+    ----------
+    outline_a_m, outline_b_m : ndarray (n + 1, 2)
+        Closed outline rings of A and B relative to each car's CG in its axes [m].
+    zones_a_m, zones_b_m : ndarray (n_zones, m + 1, 2)
+        Closed zone rings of A and B, likewise [m] (shorter rings padded by repeating their
+        closing point); :func:`place` puts them at a pose.
     """
 
     def __init__(self, striking: Vehicle, struck: Vehicle, friction: float, friction_speed_m_s: float,
@@ -382,10 +406,10 @@ class ContactModel:
         self.pair_s = np.tile(np.arange(nb), na)
         self.n_pairs = na * nb
         # Closed rings of the zones and outlines relative to each car's CG, in local axes.
-        self._zones_a = self._rings(striking)
-        self._zones_b = self._rings(struck)
-        self._outline_a = self._close(striking.outline_m - striking.cg_m)
-        self._outline_b = self._close(struck.outline_m - struck.cg_m)
+        self.zones_a_m = self._rings(striking)
+        self.zones_b_m = self._rings(struck)
+        self.outline_a_m = self._close(striking.outline_m - striking.cg_m)
+        self.outline_b_m = self._close(struck.outline_m - struck.cg_m)
         self._rects_b = self._axis_rectangles(struck)
         # Share c_B / (c_A + c_B) of each pair at first touch (ratio of the initial slopes).
         _, _, slope_a = self.table.loading(np.arange(self.n_pairs), np.zeros(self.n_pairs))
@@ -421,7 +445,7 @@ class ContactModel:
     def _overlaps(self, za: np.ndarray, cand: np.ndarray, pose_b) -> np.ndarray:
         """Intersections (global coordinates) of the candidate pairs' zones."""
         if self._rects_b is None:
-            zb = self._place(self._zones_b, *pose_b)
+            zb = place(self.zones_b_m, *pose_b)
             return shapely.intersection(shapely.polygons(za[self.pair_r[cand]]), shapely.polygons(zb[self.pair_s[cand]]))
         # Struck zones are axis-aligned rectangles in B's frame: clip the striking zones there.
         x_b, y_b, psi_b = pose_b
@@ -444,21 +468,15 @@ class ContactModel:
         """Outward unit normal of the struck side of car B in the global frame [-]."""
         return self.side_sign * np.array([-np.sin(psi_b_rad), np.cos(psi_b_rad)])
 
-    @staticmethod
-    def _place(local: np.ndarray, x_c: float, y_c: float, psi: float) -> np.ndarray:
-        """Local coordinates relative to the CG -> global coordinates [m]."""
-        c, s = np.cos(psi), np.sin(psi)
-        return local @ np.array([[c, s], [-s, c]]) + np.array([x_c, y_c])
-
     def outlines(self, pose_a, pose_b):
         """Global outlines of both cars as shapely polygons (pose = x_C, y_C, psi)."""
-        return (shapely.Polygon(self._place(self._outline_a, *pose_a)),
-                shapely.Polygon(self._place(self._outline_b, *pose_b)))
+        return (shapely.Polygon(place(self.outline_a_m, *pose_a)),
+                shapely.Polygon(place(self.outline_b_m, *pose_b)))
 
     def zone_polygons(self, pose_a, pose_b):
         """Global zone polygons of both cars (shapely arrays), for plots and checks."""
-        return (shapely.polygons(self._place(self._zones_a, *pose_a)),
-                shapely.polygons(self._place(self._zones_b, *pose_b)))
+        return (shapely.polygons(place(self.zones_a_m, *pose_a)),
+                shapely.polygons(place(self.zones_b_m, *pose_b)))
 
     def _normal(self, ring_a: np.ndarray, ring_b: np.ndarray, history: ContactHistory, c_a, c_b) -> np.ndarray:
         """Contact normal from the two crossing points of the body outlines (closed rings)."""
@@ -489,12 +507,12 @@ class ContactModel:
         ``diagnostics`` adds the per-pair arrays; ``update_normal=False`` reuses the normal of
         the history (the integrator freezes it within a time step, like the crush history).
         """
-        ring_a = self._place(self._outline_a, *pose_a)
-        ring_b = self._place(self._outline_b, *pose_b)
+        ring_a = place(self.outline_a_m, *pose_a)
+        ring_b = place(self.outline_b_m, *pose_b)
         if (ring_a.max(axis=0) < ring_b.min(axis=0)).any() or (ring_b.max(axis=0) < ring_a.min(axis=0)).any():
             return self._no_contact(history, diagnostics)
-        za = self._place(self._zones_a, *pose_a)
-        zb = self._place(self._zones_b, *pose_b)
+        za = place(self.zones_a_m, *pose_a)
+        zb = place(self.zones_b_m, *pose_b)
         lo_a, hi_a = za.min(axis=1), za.max(axis=1)
         lo_b, hi_b = zb.min(axis=1), zb.max(axis=1)
         boxes = ((lo_a[:, None, :] <= hi_b[None, :, :]) & (lo_b[None, :, :] <= hi_a[:, None, :])).all(axis=2)

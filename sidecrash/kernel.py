@@ -88,7 +88,7 @@ forces_on_grid = numba.njit(**_JIT)(occupant.forces_on_grid)
 
 @numba.njit(**_JIT)
 def _place(local, x, y, psi, out):
-    """Local ring(s) relative to the CG -> global coordinates, as ContactModel._place [m]."""
+    """Local ring(s) relative to the CG -> global coordinates, as sidecrash.contact.place [m]."""
     c, s = math.cos(psi), math.sin(psi)
     for i in range(local.shape[0]):
         lx, ly = local[i, 0], local[i, 1]
@@ -632,8 +632,8 @@ def collision_arrays(model: CollisionModel):
     nv_b = np.array([len(z.polygon_m) for z in b.zones], dtype=np.int64)
     use_rect = cm._rects_b is not None
     rects = cm._rects_b if use_rect else np.zeros((len(b.zones), 4))
-    geo = (np.ascontiguousarray(cm._outline_a, dtype=float), np.ascontiguousarray(cm._outline_b, dtype=float),
-           np.ascontiguousarray(cm._zones_a, dtype=float), np.ascontiguousarray(cm._zones_b, dtype=float),
+    geo = (np.ascontiguousarray(cm.outline_a_m, dtype=float), np.ascontiguousarray(cm.outline_b_m, dtype=float),
+           np.ascontiguousarray(cm.zones_a_m, dtype=float), np.ascontiguousarray(cm.zones_b_m, dtype=float),
            nv_a, nv_b, np.ascontiguousarray(rects, dtype=float), use_rect)
     t = cm.table
     tab = (np.ascontiguousarray(t.force_N_per_m), np.ascontiguousarray(t.c_a_m), float(t.d_step_m),

@@ -28,7 +28,7 @@ from .params import load_parameter_set
 from .scenario import Scenario
 from .vehicle import Vehicle, rotation, vehicle_from_params
 
-__all__ = ["SimulationResult", "simulate", "build_model"]
+__all__ = ["SimulationResult", "simulate", "build_model", "outline_polygons"]
 
 _CARS = ("A", "B")
 
@@ -44,12 +44,18 @@ class SimulationResult:
     timeseries : pandas.DataFrame
         One row per time step (column ``t_s``), names carry units.
     scenario : Scenario
+    zone_names : list of str
+        The struck car's zones B1, B2, ... in the order of its columns.
+    polygons : dict
+        Outlines and zones of both cars in their own frames (:func:`outline_polygons`), what
+        the top view draws at the poses of the time histories; JSON-ready.
     """
 
     summary: dict[str, float]
     timeseries: pd.DataFrame
     scenario: Scenario
     zone_names: list[str] = field(default_factory=list)
+    polygons: dict[str, dict[str, list]] = field(default_factory=dict)
 
     def plot(self, path=None, dpi: int = 150):
         """Quick look at this run (:func:`sidecrash.animation.quick_look`): the Figure, or the
@@ -217,7 +223,32 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
                              columns=[*frame.columns, *occ_columns])
         summary.update(occ_summary)
     summary = {k: summary[k] for k in sorted(summary)}
-    return SimulationResult(summary, frame, scenario, setup.struck.zone_names)
+    return SimulationResult(summary, frame, scenario, setup.struck.zone_names, outline_polygons(setup.model))
+
+
+def outline_polygons(model: CollisionModel) -> dict[str, dict[str, list]]:
+    """Outlines and zones of both cars in their own frames, as JSON-ready lists.
+
+    Placed at a car's pose (CG position and heading from the time histories) with
+    :func:`sidecrash.contact.place`, they are the polygons the contact model intersects, exactly
+    (JSON keeps every float64), so a figure drawn from them needs no model.
+
+    Parameters
+    ----------
+    model : CollisionModel
+        The run's model (its struck car mirrored for a right-side impact).
+
+    Returns
+    -------
+    dict
+        ``{"A": {...}, "B": {...}}``, each with ``outline_m`` (closed ring, (n + 1) points
+        [u, v] relative to the car's CG in its axes [m]), ``zones_m`` (closed zone rings, padded
+        to one length by repeating their closing point [m]) and ``zone_names``.
+    """
+    contact = model.contact
+    rings = ((contact.outline_a_m, contact.zones_a_m), (contact.outline_b_m, contact.zones_b_m))
+    return {name: {"outline_m": outline.tolist(), "zones_m": zones.tolist(), "zone_names": list(car.zone_names)}
+            for name, car, (outline, zones) in zip(("A", "B"), model.cars, rings)}
 
 
 def _occupant(setup: _Setup, run, books, compiled: bool):

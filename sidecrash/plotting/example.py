@@ -21,6 +21,7 @@ import pandas as pd
 import shapely
 from matplotlib.figure import Figure
 
+from ..contact import place
 from ..errors import InputError
 from ..scenario import Scenario
 from ..units import M_PER_MM
@@ -29,7 +30,20 @@ from .style import (CG_MARKER, CONTOUR_FRACTIONS, CRUSH_CMAP, DEFAULT_DPI, LINE_
                     THIN_LINE_WIDTH, TOP_VIEW_MARGIN_M, ZONE_ALPHA, ZONE_COLOURS, ZONE_LINESTYLES,
                     ZONE_MIN_SHARE, draw_polygon, mark_t_end, plt, pose, save_figure, style_axes, time_ms, zones_of)
 
-__all__ = ["EXAMPLE_FIGURES", "fig12b_energy_time", "fig13a_summed_deformation", "fig13b_crush_contour", "zone_coverage", "defined_crush_m", "summed_deformation_m", "fig14_occupant", "fig15_zone_depth_force", "fig16_zone_work", "fig_top_view", "plot_example"]
+__all__ = [
+    "EXAMPLE_FIGURES",
+    "fig12b_energy_time",
+    "fig13a_summed_deformation",
+    "fig13b_crush_contour",
+    "zone_coverage",
+    "defined_crush_m",
+    "summed_deformation_m",
+    "fig14_occupant",
+    "fig15_zone_depth_force",
+    "fig16_zone_work",
+    "fig_top_view",
+    "plot_example",
+]
 
 #: Names of the example-collision figures (output keys of :func:`plot_example`).
 EXAMPLE_FIGURES = ("fig12b_energy_time", "fig13a_summed_deformation", "fig13b_crush_contour", "fig14_occupant",
@@ -283,19 +297,32 @@ def fig16_zone_work(timeseries: pd.DataFrame, summary: Mapping[str, float]) -> F
     return fig
 
 
-def fig_top_view(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame,
+def _placed(outline_m: np.ndarray, zones_m: np.ndarray, pose_: tuple[float, float, float]):
+    """A car's outline (shapely Polygon) and zones (array of Polygons) at a pose (x_C [m], y_C [m],
+    psi [rad]) from their rings in the car's frame [m], as the contact model places them."""
+    return shapely.Polygon(place(outline_m, *pose_)), shapely.polygons(place(zones_m, *pose_))
+
+
+def fig_top_view(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataFrame,
                  summary: Mapping[str, float]) -> Figure:
     """Top view of both cars and their zones at first contact and at t_END.
 
     The zones are drawn undeformed at the cars' poses (CG position and yaw from the time
     histories, the sample nearest to each instant); their overlap shows the crush.
-    """
-    from ..simulation import build_model
 
-    scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
-    setup = build_model(scenario)
-    contact = setup.model.contact
-    zone_names = list(setup.struck.zone_names)
+    Parameters
+    ----------
+    polygons : mapping
+        The cars' outlines and zones in their own frames [m], as the example run saves them
+        (:func:`sidecrash.simulation.outline_polygons`).
+    timeseries : pandas.DataFrame
+        The run's time histories (poses ``x_*_m``, ``y_*_m``, ``psi_*_rad``, time ``t_s``).
+    summary : mapping
+        The run's summary (``t_contact_s``, ``t_END_s`` [s]).
+    """
+    local = {car: (np.asarray(polygons[car]["outline_m"], dtype=float),
+                   np.asarray(polygons[car]["zones_m"], dtype=float)) for car in ("A", "B")}
+    zone_names = list(polygons["B"]["zone_names"])
     t = timeseries["t_s"].to_numpy(dtype=float)
     instants = (("first contact", summary.get("t_contact_s", t[0])), ("$t_{END}$", summary.get("t_END_s", t[-1])))
     fig, axes = plt.subplots(1, 2, figsize=SIZE_TOP_VIEW, layout="constrained", sharex=True, sharey=True)
@@ -305,8 +332,8 @@ def fig_top_view(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFram
         when = float(when) if when is not None and np.isfinite(when) else float(t[0])
         index = int(np.argmin(np.abs(t - when)))
         pose_a, pose_b = pose(timeseries, "A", index), pose(timeseries, "B", index)
-        zones_a, zones_b = contact.zone_polygons(pose_a, pose_b)
-        outline_a, outline_b = contact.outlines(pose_a, pose_b)
+        outline_a, zones_a = _placed(*local["A"], pose_a)
+        outline_b, zones_b = _placed(*local["B"], pose_b)
         for k, zone in enumerate(zones_b):
             draw_polygon(ax, zone, facecolor=colours(k % ZONE_COLOURS), alpha=ZONE_ALPHA, edgecolor="k", lw=THIN_LINE_WIDTH)
             if k < len(zone_names) and not zone.is_empty:
@@ -349,7 +376,17 @@ def plot_example(timeseries_path: str | Path, summary_path: str | Path, outputs:
         "fig14_occupant": lambda: fig14_occupant(timeseries, summary),
         "fig15_zone_depth_force": lambda: fig15_zone_depth_force(timeseries, summary, crush),
         "fig16_zone_work": lambda: fig16_zone_work(timeseries, summary),
-        "fig_top_view": lambda: fig_top_view(data["scenario"], timeseries, summary),
+        "fig_top_view": lambda: fig_top_view(_saved_polygons(data), timeseries, summary),
     }
     for name, path in outputs.items():
         save_figure(makers[name](), path, dpi)
+
+
+def _saved_polygons(data: Mapping[str, Any]) -> Mapping[str, Any]:
+    """The car-frame polygons saved beside the example's summary (key ``polygons``)."""
+    polygons = data.get("polygons")
+    if not isinstance(polygons, Mapping) or set(polygons) != {"A", "B"}:
+        raise InputError("polygons", None if polygons is None else sorted(polygons),
+                         "the cars' polygons of the example run (sidecrash.simulation.outline_polygons) in its "
+                         "summary JSON; re-run simulate_example")
+    return polygons

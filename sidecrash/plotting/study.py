@@ -32,7 +32,14 @@ from .style import (CROSSOVER_kJ, CURVE_POINTS, DEFAULT_DPI, EXPERIMENT_COLOUR, 
                     REFERENCE_LABEL_OFFSET, REFERENCE_MARKER, REFERENCE_MARKER_SIZE, RISK_FIGURE_HEIGHT, SIZE_ONE,
                     SIZE_THREE, SIZE_TWO, THIN_LINE_WIDTH, ZONE_MIN_SHARE, plt, save_figure, style_axes, zones_of)
 
-__all__ = ["STUDY_FIGURES", "energy_shares", "fig17a_energy_shares", "fig17b_zone_shares", "fig_risk", "plot_study"]
+__all__ = [
+    "STUDY_FIGURES",
+    "energy_shares",
+    "fig17a_energy_shares",
+    "fig17b_zone_shares",
+    "fig_risk",
+    "plot_study",
+]
 
 #: Names of the study figures (output keys of :func:`plot_study`).
 STUDY_FIGURES = ("fig17a_energy_shares", "fig17b_zone_shares", "fig18_torso_risk", "fig19_head_risk")
