@@ -4,6 +4,7 @@ from __future__ import annotations
 import pytest
 
 import sidecrash
+from free_runs import CASES, free_run
 
 
 @pytest.fixture(scope="session")
@@ -16,3 +17,10 @@ def default_result():
 def free_result():
     """The default collision with tyre forces off (a free two-body system)."""
     return sidecrash.simulate(road__tyres=False)
+
+
+@pytest.fixture(scope="session", params=sorted(CASES))
+def free_case(request):
+    """(name, setup, run, books) of each free collision of :data:`free_runs.CASES` (shared by
+    the contact-law and the conservation tests, computed once)."""
+    return (request.param, *free_run(CASES[request.param]))

@@ -1,9 +1,10 @@
-"""Contact law as physics (sidecrash.contact): no push while opening, work-consistent crush,
-energy routes that agree, momentum, separation and a restitution that falls with speed.
+"""Contact law (sidecrash.contact): no push while opening, separation after compression, a
+restitution that falls with speed, the elastic recovery, the run's extension and the intrusion.
 
-The scenarios are the grid's corners and the oblique and offset impacts in which the first
-contact law pushed while the bodies opened, all with tyres off (a free two-body system, so that
-momentum is conserved and every joule is booked by the contact).
+The free runs are the grid's corners and the oblique and offset impacts in which the first
+contact law pushed while the bodies opened, all with tyres off (tests/free_runs.py, the
+``free_case`` fixture). Their conservation (energy routes, momentum, no negative zone work) and
+the crush = overlap depth limit are in tests/integration/.
 """
 from __future__ import annotations
 
@@ -11,40 +12,14 @@ import math
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 import sidecrash
-from sidecrash import energy
-from sidecrash.collision import integrate_collision
-from sidecrash.units import KMH_TO_M_S
+from sidecrash.collision import CAR_A, CAR_B, OMEGA, PSI, VX, X
+from sidecrash.contact import SeriesTable
 from sidecrash.simulation import build_model
 
-#: Free collisions (tyres off, no dummy): the grid corners (30-60 km/h, 1000-3500 kg, impact
-#: energy 30-350 kJ), the example, an oblique and an oblique-offset impact.
-CASES = {
-    "1000kg_30kmh": {"striking.mass_kg": 1000.0, "striking.speed_kmh": 30.0},
-    "1000kg_60kmh": {"striking.mass_kg": 1000.0, "striking.speed_kmh": 60.0},
-    "3500kg_30kmh": {"striking.mass_kg": 3500.0, "striking.speed_kmh": 30.0},
-    "3500kg_50kmh": {"striking.mass_kg": 3500.0, "striking.speed_kmh": 50.0},
-    "2520kg_60kmh": {"striking.mass_kg": 2520.0, "striking.speed_kmh": 60.0},
-    "example": {},
-    "45deg": {"impact.angle_deg": 45.0},
-    "70deg_offset": {"impact.angle_deg": 70.0, "impact.offset_m": 0.5},
-}
-
-
-def _free_run(overrides):
-    scenario = sidecrash.Scenario.default(**{"road.tyres": False, "occupant.enabled": False, **overrides})
-    setup = build_model(scenario)
-    solver = scenario["solver"]
-    history = setup.model.contact.new_history(0.0)
-    run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
-                              t_limit_s=solver["t_limit_s"])
-    return setup, run, energy.book(setup.model, run)
-
-
-@pytest.fixture(scope="module", params=sorted(CASES))
-def free_case(request):
-    return (request.param, *_free_run(CASES[request.param]))
+from free_runs import free_run
 
 
 def _pairs(run, field):
@@ -70,58 +45,12 @@ def test_no_push_while_opening(free_case):
     assert np.all((rn[1:] > 0)[grew])
 
 
-def test_no_zone_ends_with_negative_work(free_case):
-    _, setup, _, books = free_case
-    s = books.summary
-    for name in setup.struck.zone_names:
-        assert s[f"W_DB_{name}_kJ"] >= -1e-9
-        assert books.timeseries[f"W_DB_{name}_kJ"].iloc[-1] >= -1e-9
-    assert s["W_DA_kJ"] >= 0 and s["W_DA_final_kJ"] >= 0
-
-
-def test_energy_routes_agree(free_case):
-    """Power route and eq. 23 route within 1 % of the collision energy, at t_END and at the end,
-    and eq. 1 closes with either."""
-    _, _, _, books = free_case
-    s = books.summary
-    e0 = s["E_KA0_kJ"] + s["E_KB0_kJ"]
-    assert abs(s["E_SI_kJ"] - s["E_SI_eq23_kJ"]) <= 0.01 * e0
-    assert abs(s["W_DAB_residual_kJ"]) <= 0.01 * e0
-    assert abs(s["E_R_eq23_final_kJ"] - s["E_R_final_kJ"]) <= 0.01 * e0
-    assert abs(s["E_R_final_kJ"]) <= 1e-6 * e0
-
-
-def test_momentum_conserved(free_case):
-    _, setup, run, _ = free_case
-    a, b = setup.model.states(run, 0), setup.model.states(run, 1)
-    ma, mb = setup.striking.mass_kg, setup.struck.mass_kg
-    ja, jb = setup.striking.yaw_inertia_kg_m2, setup.struck.yaw_inertia_kg_m2
-    px = ma * a.vx_m_s + mb * b.vx_m_s
-    py = ma * a.vy_m_s + mb * b.vy_m_s
-    lz = (ma * (a.x_m * a.vy_m_s - a.y_m * a.vx_m_s) + ja * a.omega_rad_s
-          + mb * (b.x_m * b.vy_m_s - b.y_m * b.vx_m_s) + jb * b.omega_rad_s)
-    p0 = math.hypot(px[0], py[0])
-    assert np.max(np.hypot(px - px[0], py - py[0])) <= 1e-6 * p0
-    assert np.max(np.abs(lz - lz[0])) <= 1e-6 * p0 * math.hypot(a.x_m[0], a.y_m[0])
-
-
 def test_separates_after_compression(free_case):
     _, _, run, books = free_case
     s = books.summary
     assert run.separated and s["separated"] == 1.0
     assert s["t_END_s"] < s["t_sep_s"] <= s["t_final_s"]
     assert s["contact_force_at_end_kN"] == 0.0
-
-
-def test_crush_equals_overlap_depth_in_a_perpendicular_impact():
-    """The crush (approach of the contact points) is the overlap depth p/w where zones do not
-    slide across each other: the example at t_END, every pair wider than 5 cm, within 2 %."""
-    _, run, books = _free_run({})
-    i = int(np.searchsorted(run.t_s, books.summary["t_END_s"]))
-    cs = run.contact[i]
-    wide = cs.width_m > 0.05
-    assert wide.sum() >= 5
-    np.testing.assert_allclose(cs.crush_m[wide], cs.depth_m[wide], rtol=0.02)
 
 
 def test_restitution_falls_with_closing_speed():
@@ -135,8 +64,6 @@ def test_restitution_falls_with_closing_speed():
 
 def test_elastic_recovery_saturates():
     """e(c) = eps0 c / (1 + eps0 c / e_max): eps0 c for small crush, e_max for large."""
-    from sidecrash.contact import SeriesTable
-
     rec = SeriesTable.elastic_recovery_m
     assert rec(1e-6, 0.1, 0.004) == pytest.approx(1e-7, rel=1e-3)
     assert rec(100.0, 0.1, 0.004) == pytest.approx(0.004, rel=1e-3)
@@ -146,32 +73,118 @@ def test_elastic_recovery_saturates():
 
 def test_run_is_extended_only_while_in_contact():
     """A run still in contact at t_max goes on to separation, and says so."""
-    _, run, books = _free_run({"solver.t_max_s": 0.05})
+    _, run, books = free_run({"solver.t_max_s": 0.05})
     s = books.summary
     assert run.separated and s["t_extension_s"] > 0
     assert s["t_final_s"] == pytest.approx(s["t_sep_s"], abs=1e-12)
-    _, run, books = _free_run({"solver.t_max_s": 0.15})
+    _, run, books = free_run({"solver.t_max_s": 0.15})
     assert books.summary["t_extension_s"] == 0.0
     assert books.summary["t_final_s"] == pytest.approx(0.15)
 
 
 def test_not_separated_is_flagged():
     """A limit reached while the cars still push: separated = 0, the force still acting given."""
-    _, run, books = _free_run({"solver.t_max_s": 0.03, "solver.t_limit_s": 0.03})
+    _, run, books = free_run({"solver.t_max_s": 0.03, "solver.t_limit_s": 0.03})
     s = books.summary
     assert not run.separated and s["separated"] == 0.0
     assert s["contact_force_at_end_kN"] > 0
     assert math.isnan(s["intrusion_permanent_m"])
 
 
-def test_intrusion_is_that_of_the_compartment_zones():
-    _, _, books = _free_run({"striking.speed_kmh": 50.0})
-    s = books.summary
-    dyn = max(s[f"max_crush_{z}_m"] for z in ("B3", "B4", "B5"))
-    perm = max(s[f"permanent_crush_{z}_m"] for z in ("B3", "B4", "B5"))
-    assert s["intrusion_dynamic_m"] == pytest.approx(dyn, rel=1e-12)
-    assert s["intrusion_permanent_m"] == pytest.approx(perm, rel=1e-12)
-    # Permanent: the dynamic crush less the (small) elastic recovery of both zones.
-    assert 0.9 * dyn < perm < dyn
-    v0 = 50.0 * KMH_TO_M_S
-    assert s["intrusion_dynamic_m"] < v0 * s["t_END_s"]  # crush grows slower than the impact speed
+def test_series_split_equal_forces():
+    setup = build_model(sidecrash.Scenario.default())
+    table = setup.model.contact.table
+    za, zb = setup.striking.zones, setup.struck.zones
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        r, s = rng.integers(len(za)), rng.integers(len(zb))
+        d = rng.uniform(0.01, 0.8)
+        k = np.array([r * len(zb) + s])
+        f, ca, cb, _, _ = table.evaluate(k, np.array([d]), np.array([0.0]))
+        # Independent root of f_A(c) = f_B(d - c).
+        c_ref = brentq(lambda c: za[r].force_per_width_N_per_m(c) - zb[s].force_per_width_N_per_m(d - c), 0, d, xtol=1e-14)
+        assert ca[0] == pytest.approx(c_ref, abs=2e-5 * d)
+        assert cb[0] == pytest.approx(d - c_ref, abs=2e-5 * d)
+        assert za[r].force_per_width_N_per_m(ca[0]) == pytest.approx(zb[s].force_per_width_N_per_m(cb[0]), rel=1e-3)
+        assert f[0] == pytest.approx(zb[s].force_per_width_N_per_m(d - c_ref), rel=1e-3)
+
+
+def test_series_split_in_run(default_result):
+    setup = build_model(default_result.scenario)
+    # Run the contact on the states of the run and check both zones carry the same force.
+    from sidecrash.collision import integrate_collision
+
+    history = setup.model.contact.new_history(0.0)
+    run = integrate_collision(setup.model, setup.y0, 5e-4, 0.06, history)
+    za, zb = setup.striking.zones, setup.struck.zones
+    pr, ps = setup.model.contact.pair_r, setup.model.contact.pair_s
+    depth = np.array([cs.crush_m for cs in run.contact])
+    running_max = np.maximum.accumulate(depth, axis=0)
+    checked = 0
+    for i in range(10, len(run.contact), 5):
+        cs = run.contact[i]
+        # Pairs on their loading curve at this step (depth at its running maximum).
+        for k in np.flatnonzero((cs.normal_force_N > 0) & (depth[i] >= running_max[i]) & (cs.c_a_m > 0)):
+            fa = za[pr[k]].force_per_width_N_per_m(cs.c_a_m[k])
+            fb = zb[ps[k]].force_per_width_N_per_m(cs.c_b_m[k])
+            assert fa == pytest.approx(fb, rel=1e-4)
+            checked += 1
+    assert checked > 20
+
+
+def test_rigid_zone_takes_no_area():
+    # A striking front 1000 times stiffer than the side: nearly all the area is the side's.
+    setup = build_model(sidecrash.Scenario.default())
+    za = setup.striking.zones
+    zb = setup.struck.zones
+    from dataclasses import replace
+
+    stiff = type(setup.striking)(**{**setup.striking.__dict__, "zones": tuple(
+        replace(z, k1_N_per_m6=z.k1_N_per_m6 * 1e3, k2_N_per_m4=z.k2_N_per_m4 * 1e3, k3_N_per_m2=z.k3_N_per_m2 * 1e3)
+        for z in za)})
+    table = SeriesTable.build(stiff, setup.struck)
+    d = np.array([0.3])
+    _, ca, cb, _, _ = table.evaluate(np.array([2 * len(zb) + 2]), d, np.array([0.0]))
+    assert ca[0] < 0.01 * d[0]
+    assert cb[0] == pytest.approx(d[0] - ca[0], rel=1e-12)
+
+
+def test_unloading_restitution_and_permanent_set(default_result):
+    s = default_result.summary
+    # Hysteresis: the bodies separate with a low restitution and keep most of the crush.
+    assert math.isfinite(s["t_sep_s"]) and s["t_sep_s"] > s["t_END_s"]
+    assert 0.05 <= s["restitution"] <= 0.35
+    ts = default_result.timeseries
+    assert ts.c_B3_m.iloc[-1] < ts.c_B3_m.max()
+    assert ts.c_B3_m.iloc[-1] > 0.8 * ts.c_B3_m.max()
+    # The deformation work only falls after t_END (elastic energy returned), never below zero.
+    assert (ts.W_DB_kJ >= -1e-9).all()
+
+
+def test_door_forces_only_push(default_result):
+    ts = default_result.timeseries
+    assert (ts.R_B3_N >= 0).all() and (ts.F_contact_N >= 0).all()
+
+
+@pytest.mark.parametrize("angle_deg", [90.0, 60.0])
+def test_rectangle_clipping_equals_general_intersection(angle_deg):
+    # The fast path for axis-aligned struck zones must give the general polygon overlay's result.
+    from sidecrash.collision import integrate_collision
+
+    setup = build_model(sidecrash.Scenario.default(impact__angle_deg=angle_deg))
+    contact = setup.model.contact
+    assert contact._rects_b is not None
+    history = contact.new_history(0.0)
+    run = integrate_collision(setup.model, setup.y0, 5e-4, 0.04, history)
+    a, b = setup.model.body(run.y[-1], CAR_A), setup.model.body(run.y[-1], CAR_B)
+    crush = run.y[-1][setup.model.layout.crush]
+    pose, vel = slice(X, PSI + 1), slice(VX, OMEGA + 1)
+    fast = contact.evaluate(a[pose], a[vel], b[pose], b[vel], crush, history)
+    rects, contact._rects_b = contact._rects_b, None
+    try:
+        general = contact.evaluate(a[pose], a[vel], b[pose], b[vel], crush, history)
+    finally:
+        contact._rects_b = rects
+    assert fast.area_m2.max() > 0
+    np.testing.assert_allclose(fast.area_m2, general.area_m2, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(fast.force_N, general.force_N, rtol=1e-9)

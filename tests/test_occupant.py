@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 
-import sidecrash
 from sidecrash.units import G_ACCEL_m_s2
 from sidecrash.occupant import DummySolid, OccupantInput, simulate_solid, station_depth
 
@@ -192,28 +191,6 @@ def test_door_damping_vanishes_at_first_touch():
     assert v_door < speed_after < 2 * v_door * (1 - 1e-3)
 
 
-def test_default_dummy_contact_starts_from_zero_and_converges_in_dt(default_result):
-    # The force starts from zero: at the first sample in contact the penetration is at most the
-    # gap's closing speed times one step, so the force is at most k v dt (1 + alpha v) (a linear
-    # damper would add d v there, 10-30 times more).
-    from sidecrash.params import load_parameter_set
-
-    ts, s = default_result.timeseries, default_result.summary
-    solids = load_parameter_set("sedan-2001")["dummy"]["solids"]
-    t = ts.t_s.to_numpy()
-    for part in ("head", "torso"):
-        force = ts[f"door_force_{part}_N"].to_numpy()
-        first = int(np.flatnonzero(force > 0)[0])
-        gap = ts[f"v_Bc_{part}_m"].to_numpy() - ts[f"v_{part}_m"].to_numpy() - solids[part]["half_width_m"]
-        rate = abs(gap[first] - gap[first - 1]) / (t[first] - t[first - 1])
-        k, alpha = solids[part]["k_door_N_per_m"], solids[part]["door_damping_s_per_m"]
-        dt = t[first] - t[first - 1]
-        assert 0 < force[first] <= 1.05 * k * rate * dt * (1 + alpha * rate)
-    fine = sidecrash.simulate(solver__time_step_s=2.5e-4).summary
-    for key in ("peak_a_torso_g", "peak_a_head_g", "rib_deflection_mm", "HIC36"):
-        assert fine[key] == pytest.approx(s[key], rel=0.02)
-
-
 def test_python_and_compiled_integrators_agree():
     # The reference path runs occupant.integrate_solid in Python, the kernel the same function
     # compiled: the same algorithm, so the same result to rounding.
@@ -224,21 +201,3 @@ def test_python_and_compiled_integrators_agree():
     nb = simulate_solid(solid, car, compiled=True)
     np.testing.assert_allclose(nb.v_m, py.v_m, rtol=1e-12)
     np.testing.assert_allclose(nb.acceleration_g, py.acceleration_g, rtol=1e-9, atol=1e-12)
-
-
-def test_fixed_step_rk4_converges_in_the_default_collision(monkeypatch):
-    # Peak accelerations, rib deflection and HIC36 with the default substeps are within 0.5 % of
-    # those with 4x finer substeps (the car's motion and intrusion unchanged).
-    import functools
-    import sys
-
-    from sidecrash.occupant import SUBSTEPS
-
-    sim = sys.modules["sidecrash.simulation"]  # the module (the package's attribute is the function)
-
-    base = sidecrash.simulate().summary
-    monkeypatch.setattr(sim, "simulate_solid", functools.partial(simulate_solid, substeps=4 * SUBSTEPS))
-    fine = sidecrash.simulate().summary
-    for key in ("peak_a_head_g", "peak_a_torso_g", "rib_deflection_mm", "HIC36"):
-        assert base[key] > 0
-        assert base[key] == pytest.approx(fine[key], rel=5e-3), key

@@ -1,0 +1,36 @@
+"""Free collisions (tyres off, no dummy) integrated with the reference path and booked: the runs
+the contact-law tests (tests/test_contact.py) and the conservation tests
+(tests/integration/test_conservation.py) share (the ``free_case`` fixture of tests/conftest.py).
+
+A free two-body system: momentum is conserved and every joule is booked by the contact.
+"""
+from __future__ import annotations
+
+import sidecrash
+from sidecrash import energy
+from sidecrash.collision import integrate_collision
+from sidecrash.simulation import build_model
+
+#: Free collisions (tyres off, no dummy): the grid corners (30-60 km/h, 1000-3500 kg, impact
+#: energy 30-350 kJ), the example, an oblique and an oblique-offset impact.
+CASES = {
+    "1000kg_30kmh": {"striking.mass_kg": 1000.0, "striking.speed_kmh": 30.0},
+    "1000kg_60kmh": {"striking.mass_kg": 1000.0, "striking.speed_kmh": 60.0},
+    "3500kg_30kmh": {"striking.mass_kg": 3500.0, "striking.speed_kmh": 30.0},
+    "3500kg_50kmh": {"striking.mass_kg": 3500.0, "striking.speed_kmh": 50.0},
+    "2520kg_60kmh": {"striking.mass_kg": 2520.0, "striking.speed_kmh": 60.0},
+    "example": {},
+    "45deg": {"impact.angle_deg": 45.0},
+    "70deg_offset": {"impact.angle_deg": 70.0, "impact.offset_m": 0.5},
+}
+
+
+def free_run(overrides):
+    """Setup, run and books of the default scenario with ``overrides``, tyres and dummy off."""
+    scenario = sidecrash.Scenario.default(**{"road.tyres": False, "occupant.enabled": False, **overrides})
+    setup = build_model(scenario)
+    solver = scenario["solver"]
+    history = setup.model.contact.new_history(0.0)
+    run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
+                              t_limit_s=solver["t_limit_s"])
+    return setup, run, energy.book(setup.model, run)

@@ -1,0 +1,1 @@
+"""Physics invariants over whole runs (conservation, symmetry, convergence, closed-form limits)."""

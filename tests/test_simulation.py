@@ -1,0 +1,77 @@
+"""sidecrash.simulation: ``simulate()`` and its result (names, overrides, the saved polygons),
+the initial state (just touching) and the model builder's refusals."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import shapely
+
+import sidecrash
+from sidecrash.collision import CAR_A, CAR_B, PSI, X
+from sidecrash.contact import place
+from sidecrash.errors import InputError
+from sidecrash.simulation import build_model, outline_polygons
+
+
+REQUIRED_SUMMARY = [
+    "E_SI_kJ", "t_END_s", "E_KA0_kJ", "E_KB0_kJ", "E_KA_END_kJ", "E_KB_END_kJ", "W_DA_kJ",
+    "W_DB_kJ", *[f"W_DB_B{s}_kJ" for s in range(1, 8)], "W_TAB_kJ", "W_FA_kJ", "W_FB_kJ",
+    "E_R_kJ", "max_crush_B_m", "delta_v_B_kmh", "t_sep_s",
+]
+
+
+def test_summary_names(default_result):
+    missing = [k for k in REQUIRED_SUMMARY if k not in default_result.summary]
+    assert not missing
+    cols = default_result.timeseries.columns
+    for name in ("t_s", "x_A_m", "y_B_m", "psi_B_rad", "vx_B_m_s", "omega_B_rad_s", "ax_B_m_s2",
+                 "a_lat_B_m_s2", "a_long_A_m_s2", "F_contact_N", "c_B3_m", "R_B3_N"):
+        assert name in cols
+
+
+def test_overrides_are_applied_and_kept(default_result):
+    r = sidecrash.simulate(striking__speed_kmh=30.0, occupant__enabled=False)
+    assert r.scenario["striking"]["speed_kmh"] == 30.0
+    assert r.summary["E_KA0_kJ"] < default_result.summary["E_KA0_kJ"]
+    assert "HIC36" not in r.summary and "HIC36" in default_result.summary
+    assert list(r.summary) == sorted(r.summary)
+
+
+def test_cars_start_just_apart():
+    setup = build_model(sidecrash.Scenario.default())
+    gap = setup.scenario["impact"]["initial_gap_m"]
+    poses = [setup.model.body(setup.y0, k)[X:PSI + 1] for k in (CAR_A, CAR_B)]
+    outline_a, outline_b = setup.model.contact.outlines(*poses)
+    assert outline_a.intersection(outline_b).area <= 1e-9  # rounding of the touching edges [m^2]
+    assert outline_a.distance(outline_b) == pytest.approx(gap, rel=1e-6, abs=1e-9)
+    for gap in (0.05, 0.2):
+        setup = build_model(sidecrash.Scenario.default(impact__initial_gap_m=gap))
+        outlines = setup.model.contact.outlines(*[setup.model.body(setup.y0, k)[X:PSI + 1] for k in (CAR_A, CAR_B)])
+        assert outlines[0].distance(outlines[1]) == pytest.approx(gap, rel=1e-6)
+
+
+def test_offset_beyond_the_struck_car_is_refused():
+    with pytest.raises(InputError, match="impact.offset_m"):
+        build_model(sidecrash.Scenario.default(impact__offset_m=9.0))
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_saved_polygons_are_the_contact_models_exactly(side):
+    """The polygons of the result, through JSON and placed at a pose, are the contact model's."""
+    setup = build_model(sidecrash.Scenario.default(impact__side=side))
+    saved = json.loads(json.dumps(outline_polygons(setup.model)))
+    assert saved["B"]["zone_names"] == list(setup.struck.zone_names)
+    pose_a, pose_b = (0.3, -1.2, 0.7), (0.1, 0.2, -0.4)
+    outline_a, outline_b = setup.model.contact.outlines(pose_a, pose_b)
+    zones_a, zones_b = setup.model.contact.zone_polygons(pose_a, pose_b)
+    for car, pose, outline, zones in (("A", pose_a, outline_a, zones_a), ("B", pose_b, outline_b, zones_b)):
+        ring = place(np.asarray(saved[car]["outline_m"], dtype=float), *pose)
+        np.testing.assert_array_equal(ring, shapely.get_coordinates(outline))
+        placed = shapely.polygons(place(np.asarray(saved[car]["zones_m"], dtype=float), *pose))
+        assert all(shapely.equals_exact(placed, zones, tolerance=0.0))
+
+
+def test_result_carries_its_polygons(default_result):
+    assert default_result.polygons == outline_polygons(build_model(default_result.scenario).model)
