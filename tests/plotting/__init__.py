@@ -1,0 +1,1 @@
+"""Tests of sidecrash.plotting, one module per module of the package."""

@@ -1,0 +1,101 @@
+"""sidecrash.plotting.example: Figs. 13a/13b, the zone-crush definition, the top view from the
+saved polygons, the example figures written."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from matplotlib.lines import Line2D
+from matplotlib.patches import Polygon as PolygonPatch
+
+from sidecrash.errors import InputError
+from sidecrash.plotting import example, style
+from sidecrash.simulation import build_model
+
+
+def test_summed_deformation_is_the_decrease_of_the_cg_distance(default_result):
+    ts = default_result.timeseries
+    d = np.hypot(ts["x_A_m"] - ts["x_B_m"], ts["y_A_m"] - ts["y_B_m"]).to_numpy()
+    np.testing.assert_allclose(example.summed_deformation_m(ts), d[0] - d, atol=1e-12)
+    # its maximum lies near t_END (the paper's definition of the end of compression)
+    k = int(np.argmax(example.summed_deformation_m(ts)))
+    assert ts["t_s"].iloc[k] == pytest.approx(default_result.summary["t_END_s"], abs=2e-3)
+    fig = example.fig13a_summed_deformation(ts, default_result.summary)
+    line = fig.axes[0].get_lines()[0]
+    contact = ts["t_s"].to_numpy() <= default_result.summary["t_sep_s"]
+    assert contact.sum() < len(ts)  # the cars separate within the run: the rest is dotted, not deformation
+    np.testing.assert_allclose(line.get_ydata(), (d[0] - d)[contact] * 1e3, atol=1e-9)
+
+
+def test_zone_crush_is_defined_only_where_covered(default_result):
+    ts = default_result.timeseries
+    coverage = example.zone_coverage(default_result.scenario, ts)
+    widths = coverage.attrs["width_m"]
+    final = {z: coverage[f"w_max_{z}_m"].iloc[-1] / widths[z] for z in widths}
+    # the striking car's front (1.8 m wide, centred on B3) covers the front door, only the edge of the wing
+    assert final["B3"] == pytest.approx(1.0, abs=1e-6) and final["B1"] < style.MIN_COVERED_FRACTION
+    assert final["B7"] == 0.0
+    crush = example.defined_crush_m(ts, coverage)
+    assert np.isnan(crush["c_B1_m"]).all() and np.isnan(crush["c_B7_m"]).all()
+    np.testing.assert_array_equal(crush["c_B3_m"].to_numpy()[-1], ts["c_B3_m"].to_numpy()[-1])
+    assert (np.diff(coverage["w_max_B3_m"]) >= 0).all()
+
+
+def test_crush_contour_shows_every_zone(default_result):
+    fig = example.fig13b_crush_contour(default_result.scenario, default_result.timeseries, default_result.summary)
+    ax = fig.axes[0]
+    labels = {t.get_text() for t in ax.texts}
+    assert set(default_result.zone_names) <= labels
+    def spread(line):
+        x = np.asarray(line.get_xdata(), float)
+        return np.nanmax(x) - np.nanmin(x)
+
+    lines = [line for line in ax.get_lines() if isinstance(line, Line2D) and spread(line) > 0]
+    assert len(lines) == len(style.CONTOUR_FRACTIONS) + 2
+    lo, hi = sorted(ax.get_xlim())
+    u = np.concatenate([np.asarray(line.get_xdata(), float) for line in lines])
+    assert lo <= np.nanmin(u) and np.nanmax(u) <= hi
+    # undefined zones (B1 wing edge, B6, B7) are shaded, labelled once in the legend
+    assert sum("crush not defined" in t.get_text() for t in fig.legends[0].get_texts()) == 1
+
+
+def test_top_view_draws_the_saved_polygons_at_the_poses(default_result):
+    """The top view's patches are the contact model's polygons at the run's poses, from the
+    saved car-frame polygons (through JSON) alone."""
+    polygons = json.loads(json.dumps(default_result.polygons))
+    ts, summary = default_result.timeseries, default_result.summary
+    fig = example.fig_top_view(polygons, ts, summary)
+    contact = build_model(default_result.scenario).model.contact
+    t = ts["t_s"].to_numpy()
+    for ax, when in zip(fig.axes, (summary["t_contact_s"], summary["t_END_s"])):
+        i = int(np.argmin(np.abs(t - when)))
+        pose_a, pose_b = style.pose(ts, "A", i), style.pose(ts, "B", i)
+        zones_a, zones_b = contact.zone_polygons(pose_a, pose_b)
+        outlines = contact.outlines(pose_a, pose_b)
+        expected = [*zones_b, *zones_a, *outlines]
+        drawn = [p.get_xy() for p in ax.patches if isinstance(p, PolygonPatch)]
+        assert len(drawn) == len(expected)
+        for xy, polygon in zip(drawn, expected):
+            np.testing.assert_array_equal(xy, np.asarray(polygon.exterior.coords))
+    style.plt.close(fig)
+
+
+def test_example_figures_are_written_from_the_saved_outputs(tmp_path, default_result):
+    default_result.timeseries.to_parquet(tmp_path / "ts.parquet")
+    (tmp_path / "ex.json").write_text(json.dumps({"scenario": default_result.scenario.to_dict(),
+                                                  "summary": default_result.summary,
+                                                  "polygons": default_result.polygons}))
+    outputs = {name: tmp_path / f"{name}.png" for name in example.EXAMPLE_FIGURES}
+    example.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", outputs, dpi=40)
+    for path in outputs.values():
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_top_view_without_saved_polygons_is_refused(tmp_path, default_result):
+    default_result.timeseries.to_parquet(tmp_path / "ts.parquet")
+    (tmp_path / "ex.json").write_text(json.dumps({"scenario": default_result.scenario.to_dict(),
+                                                  "summary": default_result.summary}))
+    with pytest.raises(InputError, match="polygons"):
+        example.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", {"fig_top_view": tmp_path / "top.png"})
+    assert not (tmp_path / "top.png").exists()

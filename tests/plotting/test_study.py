@@ -1,0 +1,73 @@
+"""sidecrash.plotting.study: honest curves (no fitted line beyond its data), colour by the mass
+ratio, Fig. 17a's crossover count, the study figures written."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from matplotlib.collections import PathCollection
+from matplotlib.patches import Rectangle
+
+from sidecrash import riskfit
+from sidecrash.plotting import study, style
+
+
+#: E_SI span of the synthetic study's scenarios [kJ] (the fit window is 30-350 kJ).
+DATA_LO_kJ, DATA_HI_kJ = 31.0, 155.0
+
+
+def _study(n=24, seed=3):
+    """A synthetic study table: E_SI over DATA_LO..DATA_HI, risks from known logit curves."""
+    rng = np.random.default_rng(seed)
+    e_si = np.linspace(DATA_LO_kJ, DATA_HI_kJ, n)
+    mass = np.tile([1000.0, 1750.0, 2500.0], n // 3 + 1)[:n]
+    frame = pd.DataFrame({"status": "ok", "E_SI_kJ": e_si, "striking_mass_kg": mass, "struck_mass_kg": 1500.0,
+                          "impact_energy_kJ": 2 * e_si, "E_KB0_kJ": 0.0, "E_KB_END_kJ": 0.45 * e_si,
+                          "W_DB_kJ": 0.55 * e_si, "W_DA_kJ": 0.3 * e_si, "W_TAB_kJ": 0.01 * e_si,
+                          "W_FA_kJ": 0.0, "W_FB_kJ": 0.01 * e_si, "W_DB_B3_kJ": 0.3 * e_si, "W_DB_B4_kJ": 0.25 * e_si})
+    for column, a, b in (("P_head_AIS2", -6.0, 0.04), ("P_head_AIS3", -8.0, 0.045), ("P_torso_AIS3", -1.5, 0.01),
+                         ("P_torso_AIS4", -2.5, 0.01)):
+        frame[column] = np.clip(riskfit.logit_risk(a, b, e_si) + rng.normal(0, 0.01, n), 0, 1)
+    config = dict(riskfit.DEFAULT_FIT, head_ais_levels=[2, 3], torso_ais_levels=[3, 4])
+    return frame, riskfit.fit_coefficients(frame, config)
+
+
+@pytest.mark.parametrize("region", ["head", "torso"])
+def test_no_fitted_line_beyond_the_data(region):
+    simulations, coefficients = _study()
+    fig = study.fig_risk(simulations, coefficients, region)
+    curves = 0
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            x = np.asarray(line.get_xdata(), dtype=float)
+            if np.ptp(x) == 0:  # vertical reference lines only
+                continue
+            curves += 1
+            assert x.min() >= DATA_LO_kJ - 1e-9 and x.max() <= DATA_HI_kJ + 1e-9, line.get_label()
+        if ax.get_ylabel().endswith("injury risk [%]"):
+            # beyond the data: a shaded band, labelled, reaching the right edge of the panel
+            bands = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_x() >= DATA_HI_kJ - 1e-6]
+            assert bands and max(b.get_x() + b.get_width() for b in bands) >= ax.get_xlim()[1] - 1e-6
+            assert any(t.get_text() == "no model data" for t in ax.texts)
+    assert curves == len(coefficients.loc[coefficients["region"] == region])
+    assert any(t.get_text() == style.NO_DATA_LABEL for t in fig.legends[0].get_texts())
+
+
+def test_study_points_are_coloured_by_mass_ratio():
+    simulations, coefficients = _study()
+    for fig in (study.fig17a_energy_shares(simulations), study.fig17b_zone_shares(simulations),
+                study.fig_risk(simulations, coefficients, "torso")):
+        bars = [ax for ax in fig.axes if ax.get_ylabel() == study.MASS_RATIO_LABEL]
+        assert len(bars) == 1
+        scatters = [c for ax in fig.axes for c in ax.collections if isinstance(c, PathCollection)]
+        coloured = [c for c in scatters if c.get_array() is not None]
+        assert coloured
+        np.testing.assert_allclose(np.unique(np.concatenate([c.get_array() for c in coloured])),
+                                   np.array([1000.0, 1750.0, 2500.0]) / 1500.0, rtol=1e-12)
+
+
+def test_fig17a_title_counts_the_crossover():
+    simulations, _ = _study()
+    title = study.fig17a_energy_shares(simulations)._suptitle.get_text()
+    below = int((simulations["E_SI_kJ"] < 90).sum())
+    assert f"E_KB* > W_DB in 0 of {below} scenarios below 90 kJ (paper: all)" in title

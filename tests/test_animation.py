@@ -1,0 +1,35 @@
+"""sidecrash.animation: the animation's frames, the GIF and its page, the quick look
+(``SimulationResult.plot``)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from sidecrash import animation
+
+
+def test_animation_frames_and_quick_look(default_result, tmp_path):
+    ts, summary = default_result.timeseries, default_result.summary
+    index = animation.frame_indices(ts, summary, frames=20)
+    assert 2 <= index.size <= 20 and (np.diff(index) > 0).all() and index[0] == 0
+    anim = animation.animate(default_result.scenario, ts, summary, frames=6)
+    path = animation.write_gif(anim, tmp_path / "a.gif", fps=5, dpi=40)
+    from PIL import Image
+
+    with Image.open(path) as image:
+        assert image.n_frames == 6 and image.size == tuple(round(40 * x) for x in animation.SIZE_ANIMATION)
+    page = animation.write_gif_page(path, tmp_path / "a.html", "title", "caption")
+    assert "data:image/gif;base64," in page.read_text()
+    out = animation.quick_look(default_result, tmp_path / "quick.png", dpi=40)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_simulation_result_plot(tmp_path, default_result):
+    """SimulationResult.plot(): a Figure without a path, the PNG with one."""
+    import matplotlib.figure
+
+    fig = default_result.plot()
+    assert isinstance(fig, matplotlib.figure.Figure)
+    out = default_result.plot(tmp_path / "quick.png", dpi=50)
+    assert Path(out).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
