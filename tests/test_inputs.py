@@ -1,14 +1,10 @@
-"""Bad input: one clear InputError naming the field, the value and what is allowed; the CLI
-exits with status 2, prints one line and writes nothing."""
+"""Bad input: one clear InputError naming the field, the value and what is allowed (the CLI's
+exit status 2 with one line: tests/test_cli.py)."""
 from __future__ import annotations
 
-import json
-
-import pandas as pd
 import pytest
 
 import sidecrash
-from sidecrash.cli import main
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set, missing_provenance
 from sidecrash.simulation import build_model
@@ -103,49 +99,6 @@ def test_scenario_yaml_syntax_error_names_line(tmp_path):
     with pytest.raises(InputError) as exc:
         sidecrash.Scenario.from_yaml(path)
     assert "bad.yaml:" in str(exc.value)
-
-
-def test_cli_simulate_writes_outputs(tmp_path, capsys):
-    out = tmp_path / "run"
-    assert main(["simulate", "--default", "--out", str(out), "--set", "occupant.enabled=false"]) == 0
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["E_KA0_kJ"] > 0 and "E_SI_kJ" in summary
-    ts = pd.read_parquet(out / "timeseries.parquet")
-    assert ts.t_s.iloc[-1] == pytest.approx(0.15)
-    assert not list(out.glob("*.tmp"))
-
-
-@pytest.mark.parametrize(
-    "argv, needle",
-    [
-        (["simulate", "--default", "--set", "struck.mass_kg=-3"], "struck.mass_kg"),
-        (["simulate", "--default", "--set", "solver.time_step_s=0"], "solver.time_step_s"),
-        (["simulate", "--default", "--set", "nonsense"], "--set"),
-        (["simulate", "--default", "--params", "no-such-car"], "sedan-2001"),
-        (["simulate", "missing-file.yaml"], "missing-file.yaml"),
-        (["simulate"], "scenario"),
-    ],
-)
-def test_cli_bad_input_exit_2_no_output(tmp_path, capsys, argv, needle):
-    out = tmp_path / "never"
-    assert main(argv + ["--out", str(out)]) == 2
-    err = capsys.readouterr().err
-    assert needle in err
-    assert "Traceback" not in err
-    assert len(err.strip().splitlines()) == 1
-    assert not out.exists()
-
-
-def test_cli_subprocess_no_traceback(tmp_path):
-    import subprocess
-    import sys
-
-    proc = subprocess.run([sys.executable, "-m", "sidecrash.cli", "simulate", "--default", "--out",
-                           str(tmp_path / "x"), "--set", "striking.mass_kg=0"],
-                          capture_output=True, text=True)
-    assert proc.returncode == 2
-    assert "Traceback" not in proc.stderr and "striking.mass_kg" in proc.stderr
-    assert not (tmp_path / "x").exists()
 
 
 def test_dotted_keys_in_a_plain_dict():
