@@ -42,7 +42,7 @@ from .collision import CollisionModel, CollisionRun, ContactSeries, step_counts
 from .contact import AREA_EPS_m2, PAIR_FIELDS
 from .tyre import _TINY as _tyre_tiny
 
-__all__ = ["collision_arrays", "forces_on_grid", "integrate", "integrate_solid"]
+__all__ = ["SOLID_INTEGRATORS", "collision_arrays", "forces_on_grid", "integrate", "integrate_solid"]
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
 
@@ -80,6 +80,8 @@ register_jitable(occupant.solid_rate)
 integrate_solid = numba.njit(**_JIT)(occupant.integrate_solid)
 #: :func:`sidecrash.occupant.forces_on_grid`, compiled.
 forces_on_grid = numba.njit(**_JIT)(occupant.forces_on_grid)
+#: The dummy's compiled pair, the ``integrators`` of :func:`sidecrash.occupant.simulate_solid`.
+SOLID_INTEGRATORS = (integrate_solid, forces_on_grid)
 
 
 # --------------------------------------------------------------------------------------------

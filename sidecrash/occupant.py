@@ -348,7 +348,7 @@ def forces_on_grid(p: np.ndarray, y: np.ndarray, eta_c: np.ndarray, eta_c_rate: 
 
 
 def simulate_solid(solid: DummySolid, car: OccupantInput, near_side: bool = True, substeps: int = SUBSTEPS,
-                   compiled: bool = True) -> OccupantResult:
+                   integrators=None) -> OccupantResult:
     """Integrate one dummy solid in the moving frame of car B (fixed-step RK4, :func:`integrate_solid`).
 
     Parameters
@@ -360,9 +360,10 @@ def simulate_solid(solid: DummySolid, car: OccupantInput, near_side: bool = True
         False: it sits on the far side, mirrored across the car's centreline.
     substeps : int
         RK4 substeps per interval of ``car.t_s`` [-].
-    compiled : bool
-        Run the compiled :func:`integrate_solid` (:mod:`sidecrash.kernel`) instead of the Python
-        one; the algorithm is the same.
+    integrators : tuple or None
+        The pair (:func:`integrate_solid`, :func:`forces_on_grid`) to run: None for these Python
+        functions, ``sidecrash.kernel.SOLID_INTEGRATORS`` for the same functions compiled (the
+        runs layer chooses; the algorithm is the same).
     """
     t = car.t_s
     sign = car.side_sign
@@ -391,14 +392,9 @@ def simulate_solid(solid: DummySolid, car: OccupantInput, near_side: bool = True
     t = np.ascontiguousarray(t, dtype=float)
     eta_c = np.ascontiguousarray(eta_c, dtype=float)
     eta_c_rate = np.ascontiguousarray(eta_c_rate, dtype=float)
-    if compiled:
-        from . import kernel
-
-        y = kernel.integrate_solid(p, t, inputs, int(substeps))
-        f = kernel.forces_on_grid(p, y, eta_c, eta_c_rate)
-    else:
-        y = integrate_solid(p, t, inputs, int(substeps))
-        f = forces_on_grid(p, y, eta_c, eta_c_rate)
+    integrate, forces = (integrate_solid, forces_on_grid) if integrators is None else integrators
+    y = integrate(p, t, inputs, int(substeps))
+    f = forces(p, y, eta_c, eta_c_rate)
     f_u, f_v, gap, door = f[:, 0], f[:, 1], f[:, 2], f[:, 3]
     accel_g = np.hypot(f_u, f_v) / m / G_ACCEL_m_s2
     contact = np.flatnonzero(door > 0)

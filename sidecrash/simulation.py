@@ -262,11 +262,17 @@ def _occupant(setup: _Setup, run, books, compiled: bool):
     frame = {}
     summary = {}
     results = {}
+    integrators = None
+    if compiled:
+        from . import kernel
+
+        integrators = kernel.SOLID_INTEGRATORS
     for name, solid in solids.items():
         intrusion = station_depth(solid.u_m, zone_u[order], depths, EDGE_BLEND_m)
         car = OccupantInput(run.t_s, body.psi_rad, body.omega_rad_s, rate.alpha_rad_s2,
                             np.column_stack([rate.ax_m_s2, rate.ay_m_s2]), struck.cg_m, setup.side_sign, intrusion)
-        res = simulate_solid(solid, car, near_side=setup.scenario["occupant"]["position"] == "near", compiled=compiled)
+        res = simulate_solid(solid, car, near_side=setup.scenario["occupant"]["position"] == "near",
+                             integrators=integrators)
         results[name] = res
         frame[f"u_{name}_m"] = res.u_m
         frame[f"v_{name}_m"] = res.v_m

@@ -7,10 +7,16 @@ import numpy as np
 import pytest
 
 from sidecrash.units import G_ACCEL_m_s2
-from sidecrash.occupant import DummySolid, OccupantInput, simulate_solid, station_depth
+from sidecrash import kernel, occupant
+from sidecrash.occupant import DummySolid, OccupantInput, station_depth
 
 T = np.linspace(0.0, 1.5, 3751)  # long enough for the seat spring-damper to settle
 CG = np.array([0.3855, 0.0])
+
+
+def simulate_solid(solid, car, near_side=True, integrators=kernel.SOLID_INTEGRATORS):
+    """The dummy solid through the compiled integrators (as simulations run it) unless told."""
+    return occupant.simulate_solid(solid, car, near_side=near_side, integrators=integrators)
 
 
 def _solid(**kw):
@@ -197,7 +203,7 @@ def test_python_and_compiled_integrators_agree():
     intrusion = np.interp(T, [0.0, 0.04, 0.045, 1.0], [0.0, 0.25, 0.20, 0.20])
     solid = _solid()
     car = _car(intrusion=intrusion, omega=np.full_like(T, 0.5), alpha=np.full_like(T, 2.0))
-    py = simulate_solid(solid, car, compiled=False)
-    nb = simulate_solid(solid, car, compiled=True)
+    py = simulate_solid(solid, car, integrators=None)
+    nb = simulate_solid(solid, car, integrators=kernel.SOLID_INTEGRATORS)
     np.testing.assert_allclose(nb.v_m, py.v_m, rtol=1e-12)
     np.testing.assert_allclose(nb.acceleration_g, py.acceleration_g, rtol=1e-9, atol=1e-12)

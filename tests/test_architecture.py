@@ -1,0 +1,239 @@
+"""The package's layering (docs/architecture.md), checked on the source: the physics core imports
+no upper layer, the modules' top-level imports form no cycle, and no module imports a private
+name of another (``from .x import _y`` or ``x._y`` of a sidecrash module ``x``).
+
+The checks parse every module of the package with :mod:`ast`; nothing is imported.
+"""
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+import sidecrash
+
+PACKAGE_DIR = Path(sidecrash.__file__).resolve().parent
+PACKAGE = "sidecrash"
+
+#: The physics core: one collision's equations, no runs, no files (docs/architecture.md).
+PHYSICS_CORE = ("vehicle", "contact", "collision", "tyre", "occupant", "energy", "injury")
+
+#: What the physics core must not import: the runs, the crash tests, the study, the analysis,
+#: reporting and plotting, the command line (and the flat modules these layers are made of).
+ABOVE_THE_CORE = ("simulation", "kernel", "batch", "crashtest", "study", "analysis", "plotting", "reporting",
+                  "animation", "commands", "cli", "nhtsa", "experiment", "isomme", "fetch", "riskfit", "reconstruct",
+                  "sidetests", "uncertainty", "calibration", "studyconfig", "provenance")
+
+
+@dataclass(frozen=True)
+class Import:
+    """One import of a sidecrash module by another."""
+
+    importer: str
+    target: str
+    names: tuple[str, ...]
+    line: int
+    top_level: bool
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE_DIR.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {_module_name(p): p for p in sorted(PACKAGE_DIR.rglob("*.py"))}
+
+
+def _is_package(name: str) -> bool:
+    return MODULES.get(name, Path()).name == "__init__.py"
+
+
+def _resolve(importer: str, module: str | None, level: int) -> str:
+    """Absolute name of the module of ``from <level dots><module> import ...`` in ``importer``."""
+    if level == 0:
+        return module or ""
+    base = importer.split(".") if _is_package(importer) else importer.split(".")[:-1]
+    base = base[: len(base) - (level - 1)]
+    return ".".join(base + ([module] if module else []))
+
+
+def _top_level_nodes(tree: ast.Module) -> set[int]:
+    """ids of the import statements run when the module is imported (not in functions or
+    ``if TYPE_CHECKING`` blocks)."""
+    found: set[int] = set()
+
+    def walk(body):
+        for node in body:
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                found.add(id(node))
+            elif isinstance(node, ast.If) and "TYPE_CHECKING" not in ast.unparse(node.test):
+                walk(node.body)
+                walk(node.orelse)
+            elif isinstance(node, ast.Try):
+                walk(node.body)
+                for handler in node.handlers:
+                    walk(handler.body)
+                walk(node.orelse)
+                walk(node.finalbody)
+
+    walk(tree.body)
+    return found
+
+
+def _imports(name: str) -> tuple[list[Import], dict[str, str]]:
+    """The sidecrash imports of a module and its local names bound to sidecrash modules."""
+    tree = ast.parse(MODULES[name].read_text(encoding="utf-8"))
+    top = _top_level_nodes(tree)
+    found, bound = [], {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name == PACKAGE or alias.name.startswith(PACKAGE + "."):
+                    found.append(Import(name, alias.name, (), node.lineno, id(node) in top))
+                    if alias.asname:
+                        bound[alias.asname] = alias.name
+                    elif alias.name == PACKAGE:
+                        bound[PACKAGE] = PACKAGE
+        elif isinstance(node, ast.ImportFrom):
+            target = _resolve(name, node.module, node.level)
+            if not (target == PACKAGE or target.startswith(PACKAGE + ".")):
+                continue
+            names = tuple(alias.name for alias in node.names)
+            found.append(Import(name, target, names, node.lineno, id(node) in top))
+            for alias in node.names:
+                sub = f"{target}.{alias.name}"
+                if sub in MODULES:  # ``from . import x``: x is a module
+                    bound[alias.asname or alias.name] = sub
+    return found, bound
+
+
+IMPORTS = {name: _imports(name) for name in MODULES}
+
+
+def _private(attr: str) -> bool:
+    return attr.startswith("_") and not (attr.startswith("__") and attr.endswith("__"))
+
+
+def _layer_of(target: str) -> str:
+    return target.split(".")[1] if target.count(".") >= 1 else ""
+
+
+@pytest.mark.parametrize("core", PHYSICS_CORE)
+def test_physics_core_imports_no_upper_layer(core):
+    name = f"{PACKAGE}.{core}"
+    if name not in MODULES:
+        pytest.skip(f"{name} does not exist")
+    upward = []
+    for imp in IMPORTS[name][0]:
+        layers = {_layer_of(imp.target)} | {n for n in imp.names if imp.target == PACKAGE}
+        if layers & set(ABOVE_THE_CORE) or imp.target == PACKAGE and not imp.names:
+            upward.append(f"line {imp.line}: {imp.target} {imp.names or ''}".rstrip())
+    assert not upward, f"{name} imports above the physics core: {upward}"
+
+
+#: The runs: one collision from a scenario, compiled or not, and many of them.
+RUNS = ("simulation", "kernel", "batch")
+
+#: What the runs must not import when they are imported (``SimulationResult.plot`` imports the
+#: quick look when called, a convenience above them; docs/architecture.md).
+ABOVE_THE_RUNS = tuple(layer for layer in ABOVE_THE_CORE if layer not in RUNS)
+
+
+@pytest.mark.parametrize("runs", RUNS)
+def test_runs_import_no_upper_layer_at_import_time(runs):
+    name = f"{PACKAGE}.{runs}"
+    upward = [f"line {imp.line}: {imp.target} {imp.names or ''}".rstrip() for imp in IMPORTS[name][0]
+              if imp.top_level and ({_layer_of(imp.target)} | ({*imp.names} if imp.target == PACKAGE else set()))
+              & set(ABOVE_THE_RUNS)]
+    assert not upward, f"{name} imports above the runs: {upward}"
+
+
+def _graph() -> dict[str, set[str]]:
+    """Module -> modules its top-level imports run (a submodule runs its packages' __init__
+    first). A module's own packages are left out: Python has begun importing them before the
+    module, so an edge back to them is the package's facade, not a cycle."""
+    graph: dict[str, set[str]] = {name: set() for name in MODULES}
+    for name, (imports, _) in IMPORTS.items():
+        for imp in imports:
+            if not imp.top_level:
+                continue
+            targets = {imp.target} | {f"{imp.target}.{n}" for n in imp.names if f"{imp.target}.{n}" in MODULES}
+            for target in targets:
+                parts = target.split(".")
+                for k in range(2, len(parts) + 1):  # the packages on the way, then the module
+                    sub = ".".join(parts[:k])
+                    if sub in MODULES and sub != name and not name.startswith(sub + "."):
+                        graph[name].add(sub)
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components with more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+    counter = [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_top_level_imports_form_no_cycle():
+    cycles = _cycles(_graph())
+    assert not cycles, f"import cycles (top-level imports): {cycles}"
+
+
+def _private_uses(name: str) -> list[str]:
+    imports, bound = IMPORTS[name]
+    found = [f"{name}:{imp.line} from {imp.target} import {n}" for imp in imports for n in imp.names if _private(n)]
+    tree = ast.parse(MODULES[name].read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and _private(node.attr):
+            base = node.value
+            dotted = []
+            while isinstance(base, ast.Attribute):
+                dotted.insert(0, base.attr)
+                base = base.value
+            if isinstance(base, ast.Name) and base.id in bound:
+                target = ".".join([bound[base.id], *dotted])
+                if target in MODULES and target != name:
+                    found.append(f"{name}:{node.lineno} {ast.unparse(node)}")
+    return found
+
+
+def test_no_module_uses_a_private_name_of_another():
+    offenders = sorted({use for name in MODULES for use in _private_uses(name)})
+    assert not offenders, "private names used across modules:\n" + "\n".join(offenders)
+
+
+def test_the_checks_see_the_package():
+    # The parser finds the modules and their imports (a guard against a check that sees nothing).
+    assert f"{PACKAGE}.collision" in MODULES and f"{PACKAGE}.energy" in MODULES
+    targets = {imp.target for imp in IMPORTS[f"{PACKAGE}.energy"][0]}
+    assert f"{PACKAGE}.collision" in targets
+    assert _resolve(f"{PACKAGE}.plotting.example", None, 2) == PACKAGE
+    assert _resolve(f"{PACKAGE}.plotting", "style", 1) == f"{PACKAGE}.plotting.style"
