@@ -12,38 +12,16 @@ One module per responsibility:
 * :mod:`sidecrash.plotting.example` - the example-collision figures (Figs. 12b-16 and the top
   view) and :func:`~sidecrash.plotting.example.plot_example`.
 
-Every figure function returns a :class:`matplotlib.figure.Figure`. The names below are the
-package's public face (what the workflow scripts and the side-test and uncertainty figures use).
+Every figure function returns a :class:`matplotlib.figure.Figure`. The package re-exports the
+public names of its figure modules and the style's output helpers (what the workflow and the
+side-test and uncertainty figures use).
 """
 from __future__ import annotations
 
-from .example import (EXAMPLE_FIGURES, defined_crush_m, fig12b_energy_time, fig13a_summed_deformation,
-                      fig13b_crush_contour, fig14_occupant, fig15_zone_depth_force, fig16_zone_work, fig_top_view,
-                      plot_example, summed_deformation_m, zone_coverage)
-from .study import STUDY_FIGURES, energy_shares, fig17a_energy_shares, fig17b_zone_shares, fig_risk, plot_study
+from . import example, study, style
+from .example import *  # noqa: F401,F403 - the package's face: its modules' public names
+from .study import *  # noqa: F401,F403
 from .style import DEFAULT_DPI, DEFAULT_PLOTS, plt, save_figure
 
-__all__ = [
-    "STUDY_FIGURES",
-    "EXAMPLE_FIGURES",
-    "DEFAULT_DPI",
-    "DEFAULT_PLOTS",
-    "plt",
-    "save_figure",
-    "energy_shares",
-    "fig17a_energy_shares",
-    "fig17b_zone_shares",
-    "fig_risk",
-    "fig12b_energy_time",
-    "fig13a_summed_deformation",
-    "fig13b_crush_contour",
-    "zone_coverage",
-    "defined_crush_m",
-    "summed_deformation_m",
-    "fig14_occupant",
-    "fig15_zone_depth_force",
-    "fig16_zone_work",
-    "fig_top_view",
-    "plot_study",
-    "plot_example",
-]
+__all__ = [*study.__all__, *example.__all__, "DEFAULT_DPI", "DEFAULT_PLOTS", "plt", "save_figure", "example", "study",
+           "style"]
