@@ -12,7 +12,9 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+
 def _current_umask() -> int:
+    """The process umask [-] (read by setting it and setting it back)."""
     mask = os.umask(0)
     os.umask(mask)
     return mask

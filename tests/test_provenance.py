@@ -1,4 +1,4 @@
-"""Provenance records, Parquet metadata, per-config output folders, the paper-versus-model table."""
+"""Provenance records, Parquet metadata, the paper-versus-model table (output folders: tests/test_paths.py)."""
 from __future__ import annotations
 
 import hashlib
@@ -7,12 +7,10 @@ import subprocess
 
 import numpy as np
 import pandas as pd
-import pytest
 
 import sidecrash
-from sidecrash import paths, provenance, reporting
+from sidecrash import provenance, reporting
 from sidecrash.atomic import atomic_write_parquet
-from sidecrash.errors import InputError
 from sidecrash.params import PARAMS_DIR
 
 CONFIG = {"study": {"base_scenario": {}, "chunk_size": 3}, "example": {"scenario": {}}, "output": {"name": "ci"}}
@@ -69,31 +67,6 @@ def test_parquet_metadata_round_trip_and_byte_stability(tmp_path):
 def test_write_provenance(tmp_path):
     record = provenance.write_provenance(CONFIG, tmp_path / "provenance.json")
     assert json.loads((tmp_path / "provenance.json").read_text()) == record
-
-
-@pytest.mark.parametrize("name, results, reports", [("study", "results/study", "reports/study"),
-                                                     ("ci", "results/ci", "reports/ci")])
-def test_each_config_has_its_own_folders(name, results, reports):
-    dirs = paths.study_dirs({"name": name})
-    assert (dirs.results, dirs.reports, dirs.figures) == (results, reports, f"{reports}/figures")
-    assert dirs.figure("fig18_torso_risk") == f"{reports}/figures/fig18_torso_risk.png"
-    assert dirs.result("simulations.parquet") == f"{results}/simulations.parquet"
-
-
-@pytest.mark.parametrize("bad", ["", "..", "a/b", "../x", " x", 3])
-def test_bad_output_name_raises(bad):
-    with pytest.raises(InputError, match="output.name"):
-        paths.study_dirs({"name": bad})
-
-
-def test_config_files_name_their_folders():
-    import yaml
-
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[1]
-    names = {f: yaml.safe_load((root / "config" / f).read_text())["output"]["name"] for f in ("config.yaml", "ci.yaml")}
-    assert names == {"config.yaml": paths.DEFAULT_STUDY_NAME, "ci.yaml": "ci"}
 
 
 def _synthetic_study():
