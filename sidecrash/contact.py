@@ -390,6 +390,11 @@ class ContactModel:
     zones_a_m, zones_b_m : ndarray (n_zones, m + 1, 2)
         Closed zone rings of A and B, likewise [m] (shorter rings padded by repeating their
         closing point); :func:`place` puts them at a pose.
+    rects_b_m : ndarray (n_zones_b, 4) or None
+        Bounds (u_min, v_min, u_max, v_max) of B's zones relative to its CG [m] when they are all
+        rectangles aligned with its axes (the overlaps are then clipped as rectangles), else None.
+    initial_share_b : ndarray (n_pairs,)
+        Share c_B / (c_A + c_B) of each pair at first touch [-].
     """
 
     def __init__(self, striking: Vehicle, struck: Vehicle, friction: float, friction_speed_m_s: float,
@@ -410,10 +415,10 @@ class ContactModel:
         self.zones_b_m = self._rings(struck)
         self.outline_a_m = self._close(striking.outline_m - striking.cg_m)
         self.outline_b_m = self._close(struck.outline_m - struck.cg_m)
-        self._rects_b = self._axis_rectangles(struck)
+        self.rects_b_m = self._axis_rectangles(struck)
         # Share c_B / (c_A + c_B) of each pair at first touch (ratio of the initial slopes).
         _, _, slope_a = self.table.loading(np.arange(self.n_pairs), np.zeros(self.n_pairs))
-        self._initial_share_b = 1.0 - slope_a
+        self.initial_share_b = 1.0 - slope_a
 
     @staticmethod
     def _close(poly: np.ndarray) -> np.ndarray:
@@ -444,7 +449,7 @@ class ContactModel:
 
     def _overlaps(self, za: np.ndarray, cand: np.ndarray, pose_b) -> np.ndarray:
         """Intersections (global coordinates) of the candidate pairs' zones."""
-        if self._rects_b is None:
+        if self.rects_b_m is None:
             zb = place(self.zones_b_m, *pose_b)
             return shapely.intersection(shapely.polygons(za[self.pair_r[cand]]), shapely.polygons(zb[self.pair_s[cand]]))
         # Struck zones are axis-aligned rectangles in B's frame: clip the striking zones there.
@@ -456,7 +461,7 @@ class ContactModel:
         pair_s = self.pair_s[cand]
         for s_zone in np.unique(pair_s):
             m = pair_s == s_zone
-            out[m] = shapely.clip_by_rect(polys_a[m], *self._rects_b[s_zone])
+            out[m] = shapely.clip_by_rect(polys_a[m], *self.rects_b_m[s_zone])
         # Back to global coordinates.
         return shapely.transform(out, lambda xy: xy @ np.array([[c, s], [-s, c]]) + np.array([x_b, y_b]))
 
@@ -544,7 +549,7 @@ class ContactModel:
         # proportion c_B : c_A of the series split (at first touch, that of the initial slopes);
         # mid-chord across the normal.
         split = ca + cb
-        share_b = np.where(split > 0, cb / np.where(split > 0, split, 1.0), self._initial_share_b[active])
+        share_b = np.where(split > 0, cb / np.where(split > 0, split, 1.0), self.initial_share_b[active])
         xi_p = xi_max - share_b * (xi_max - xi_min)
         tau_p = 0.5 * (tau_lo + tau_hi)
         px = xi_p * n[0] + tau_p * t[0]

@@ -632,15 +632,15 @@ def collision_arrays(model: CollisionModel):
     a, b = model.cars
     nv_a = np.array([len(z.polygon_m) for z in a.zones], dtype=np.int64)
     nv_b = np.array([len(z.polygon_m) for z in b.zones], dtype=np.int64)
-    use_rect = cm._rects_b is not None
-    rects = cm._rects_b if use_rect else np.zeros((len(b.zones), 4))
+    use_rect = cm.rects_b_m is not None
+    rects = cm.rects_b_m if use_rect else np.zeros((len(b.zones), 4))
     geo = (np.ascontiguousarray(cm.outline_a_m, dtype=float), np.ascontiguousarray(cm.outline_b_m, dtype=float),
            np.ascontiguousarray(cm.zones_a_m, dtype=float), np.ascontiguousarray(cm.zones_b_m, dtype=float),
            nv_a, nv_b, np.ascontiguousarray(rects, dtype=float), use_rect)
     t = cm.table
     tab = (np.ascontiguousarray(t.force_N_per_m), np.ascontiguousarray(t.c_a_m), float(t.d_step_m),
            float(t.elastic_a), float(t.elastic_b), float(t.elastic_limit_a_m), float(t.elastic_limit_b_m),
-           np.ascontiguousarray(cm._initial_share_b, dtype=float))
+           np.ascontiguousarray(cm.initial_share_b, dtype=float))
     par = (float(cm.friction), float(cm.friction_speed), float(cm.damping), float(AREA_EPS_m2))
     groups = model.tyres or ()
     if groups:

@@ -173,18 +173,18 @@ def test_rectangle_clipping_equals_general_intersection(angle_deg):
 
     setup = build_model(sidecrash.Scenario.default(impact__angle_deg=angle_deg))
     contact = setup.model.contact
-    assert contact._rects_b is not None
+    assert contact.rects_b_m is not None
     history = contact.new_history(0.0)
     run = integrate_collision(setup.model, setup.y0, 5e-4, 0.04, history)
     a, b = setup.model.body(run.y[-1], CAR_A), setup.model.body(run.y[-1], CAR_B)
     crush = run.y[-1][setup.model.layout.crush]
     pose, vel = slice(X, PSI + 1), slice(VX, OMEGA + 1)
     fast = contact.evaluate(a[pose], a[vel], b[pose], b[vel], crush, history)
-    rects, contact._rects_b = contact._rects_b, None
+    rects, contact.rects_b_m = contact.rects_b_m, None
     try:
         general = contact.evaluate(a[pose], a[vel], b[pose], b[vel], crush, history)
     finally:
-        contact._rects_b = rects
+        contact.rects_b_m = rects
     assert fast.area_m2.max() > 0
     np.testing.assert_allclose(fast.area_m2, general.area_m2, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(fast.force_N, general.force_N, rtol=1e-9)

@@ -101,7 +101,7 @@ def test_general_convex_clipping_equals_reference():
     books = {}
     for backend in ("reference", "compiled"):
         setup = build_model(scenario)
-        setup.model.contact._rects_b = None
+        setup.model.contact.rects_b_m = None
         history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
         if backend == "reference":
             run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
