@@ -26,7 +26,6 @@ from .plotting import style as plot_style
 from .plotting.example import defined_crush_m, zone_coverage
 from .atomic import atomic_write, atomic_write_text
 from .units import M_PER_MM
-from .scenario import Scenario
 
 __all__ = ["DEFAULT_FRAMES", "DEFAULT_FPS", "DEFAULT_DPI", "frame_indices", "animate", "write_gif",
            "write_gif_page", "quick_look", "write_example_animation"]
@@ -74,14 +73,15 @@ def _global(timeseries: pd.DataFrame, i: int, u_m: float, v_m: float) -> tuple[f
     return float(row["xO_B_m"] + c * u_m - s * v_m), float(row["yO_B_m"] + s * u_m + c * v_m)
 
 
-def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, summary: Mapping[str, float],
+def animate(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataFrame, summary: Mapping[str, float],
             frames: int = DEFAULT_FRAMES):
     """The animation of one run (a :class:`matplotlib.animation.FuncAnimation`).
 
     Parameters
     ----------
-    scenario : Scenario or mapping
-        The run's scenario (rebuilds the cars' geometry).
+    polygons : mapping
+        The cars' polygons in their own frames, as the run saves them
+        (:func:`sidecrash.simulation.outline_polygons`, ``SimulationResult.polygons``).
     timeseries : pandas.DataFrame
         Its time histories (poses, ``c_<zone>_m``, energies, and ``u_head_m``... when the
         dummy ran).
@@ -97,13 +97,8 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
     from matplotlib.patches import Circle
     from matplotlib.patches import Polygon as PolygonPatch
 
-    from .simulation import build_model
-
-    scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
-    setup = build_model(scenario)
-    contact = setup.model.contact
-    names = list(setup.struck.zone_names)
-    coverage = zone_coverage(scenario, timeseries)
+    names = list(polygons["B"]["zone_names"])
+    coverage = zone_coverage(polygons, timeseries)
     crush = defined_crush_m(timeseries, coverage)
     index = frame_indices(timeseries, summary, frames)
     t_ms = timeseries["t_s"].to_numpy(dtype=float) / plot_style.S_PER_MS
@@ -118,7 +113,7 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
 
     bounds = []
     for i in (index[0], index[-1]):
-        a, b = contact.outlines(plot_style.pose(timeseries, "A", i), plot_style.pose(timeseries, "B", i))
+        (a, _), (b, _) = (plot_style.car_polygons(polygons, car, plot_style.pose(timeseries, car, i)) for car in "AB")
         bounds.append(shapely.union_all([a, b]).bounds)
     m = plot_style.TOP_VIEW_MARGIN_M
     ax_top.set_xlim(min(b[0] for b in bounds) - m, max(b[2] for b in bounds) + m)
@@ -152,8 +147,8 @@ def animate(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame, su
     def draw(k: int):
         i = int(index[k])
         pose_a, pose_b = plot_style.pose(timeseries, "A", i), plot_style.pose(timeseries, "B", i)
-        outline_a, outline_b = contact.outlines(pose_a, pose_b)
-        _, zones_b = contact.zone_polygons(pose_a, pose_b)
+        outline_a, _ = plot_style.car_polygons(polygons, "A", pose_a)
+        outline_b, zones_b = plot_style.car_polygons(polygons, "B", pose_b)
         for patch, zone, name in zip(zone_patches, zones_b, names):
             patch.set_xy(np.asarray(zone.exterior.coords))
             value = crush[f"c_{name}_m"].iloc[i] / M_PER_MM
@@ -209,7 +204,7 @@ def write_example_animation(timeseries_path: str | Path, summary_path: str | Pat
     import json
 
     data = json.loads(Path(summary_path).read_text(encoding="utf-8"))
-    anim = animate(data["scenario"], pd.read_parquet(timeseries_path), data["summary"], frames)
+    anim = animate(plot_style.saved_polygons(data), pd.read_parquet(timeseries_path), data["summary"], frames)
     write_gif(anim, gif_path, fps, dpi)
     return write_gif_page(gif_path, html_path, "The example collision, animated", caption)
 
@@ -234,7 +229,7 @@ def quick_look(result, path: str | Path | None = None, dpi: int = plot_style.DEF
 
     ts, summary = result.timeseries, result.summary
     t = ts["t_s"].to_numpy(dtype=float) / plot_style.S_PER_MS
-    coverage = zone_coverage(result.scenario, ts)
+    coverage = zone_coverage(result.polygons, ts)
     crush = defined_crush_m(ts, coverage)
     fig, axes = plt.subplots(2, 2, figsize=(12.0, 8.0), layout="constrained")
     ax = axes[0, 0]
@@ -268,12 +263,9 @@ def quick_look(result, path: str | Path | None = None, dpi: int = plot_style.DEF
     ax = axes[1, 1]
     i = int(np.argmin(np.abs(ts["t_s"].to_numpy() - (summary.get("t_END_s") if np.isfinite(summary.get("t_END_s", np.nan))
                                                      else ts["t_s"].iloc[-1]))))
-    from .simulation import build_model
-
-    contact = build_model(result.scenario).model.contact
     pose_a, pose_b = plot_style.pose(ts, "A", i), plot_style.pose(ts, "B", i)
-    outline_a, outline_b = contact.outlines(pose_a, pose_b)
-    zones_a, zones_b = contact.zone_polygons(pose_a, pose_b)
+    outline_a, _ = plot_style.car_polygons(result.polygons, "A", pose_a)
+    outline_b, zones_b = plot_style.car_polygons(result.polygons, "B", pose_b)
     for zone in zones_b:
         plot_style.draw_polygon(ax, zone, facecolor="0.85", edgecolor="k", lw=plot_style.THIN_LINE_WIDTH)
     plot_style.draw_polygon(ax, outline_a, fill=False, edgecolor="tab:blue", lw=plot_style.LINE_WIDTH)

@@ -243,11 +243,15 @@ def outline_polygons(model: CollisionModel) -> dict[str, dict[str, list]]:
     dict
         ``{"A": {...}, "B": {...}}``, each with ``outline_m`` (closed ring, (n + 1) points
         [u, v] relative to the car's CG in its axes [m]), ``zones_m`` (closed zone rings, padded
-        to one length by repeating their closing point [m]) and ``zone_names``.
+        to one length by repeating their closing point [m]), ``zone_names``, ``zone_width_m``
+        (each zone's width b [m], eq. 24) and ``zone_u_m`` (each zone's extent (u_front, u_rear)
+        along the car in its own frame [m]).
     """
     contact = model.contact
     rings = ((contact.outline_a_m, contact.zones_a_m), (contact.outline_b_m, contact.zones_b_m))
-    return {name: {"outline_m": outline.tolist(), "zones_m": zones.tolist(), "zone_names": list(car.zone_names)}
+    return {name: {"outline_m": outline.tolist(), "zones_m": zones.tolist(), "zone_names": list(car.zone_names),
+                   "zone_width_m": [float(z.width_m) for z in car.zones],
+                   "zone_u_m": [[float(z.polygon_m[:, 0].max()), float(z.polygon_m[:, 0].min())] for z in car.zones]}
             for name, car, (outline, zones) in zip(("A", "B"), model.cars, rings)}
 
 

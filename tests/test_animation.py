@@ -13,7 +13,7 @@ def test_animation_frames_and_quick_look(default_result, tmp_path):
     ts, summary = default_result.timeseries, default_result.summary
     index = animation.frame_indices(ts, summary, frames=20)
     assert 2 <= index.size <= 20 and (np.diff(index) > 0).all() and index[0] == 0
-    anim = animation.animate(default_result.scenario, ts, summary, frames=6)
+    anim = animation.animate(default_result.polygons, ts, summary, frames=6)
     path = animation.write_gif(anim, tmp_path / "a.gif", fps=5, dpi=40)
     from PIL import Image
 

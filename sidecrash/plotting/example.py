@@ -8,6 +8,10 @@ the paper), :func:`fig13b_crush_contour` (the side's crush along the car at seve
 is shown only where the striking car has covered at least :data:`MIN_COVERED_FRACTION` of the
 zone's width (:func:`zone_coverage`, :func:`defined_crush_m`). :func:`plot_example` writes the
 figures named in its outputs (the workflow's entry point).
+
+The figures of the cars' geometry (13b, 15, top view) draw the polygons the run saved
+(:func:`sidecrash.simulation.outline_polygons`, ``polygons`` of the example's summary JSON) at
+the poses of the time histories; no model is rebuilt.
 """
 from __future__ import annotations
 
@@ -21,14 +25,13 @@ import pandas as pd
 import shapely
 from matplotlib.figure import Figure
 
-from ..contact import place
 from ..errors import InputError
-from ..scenario import Scenario
 from ..units import M_PER_MM
 from .style import (CG_MARKER, CONTOUR_FRACTIONS, CRUSH_CMAP, DEFAULT_DPI, LINE_WIDTH, MIN_COVERED_FRACTION,
                     NO_DATA_ALPHA, NO_DATA_COLOUR, N_PER_KN, PERCENT, S_PER_MS, SIZE_ONE, SIZE_TOP_VIEW, SIZE_TWO,
                     THIN_LINE_WIDTH, TOP_VIEW_MARGIN_M, ZONE_ALPHA, ZONE_COLOURS, ZONE_LINESTYLES,
-                    ZONE_MIN_SHARE, draw_polygon, mark_t_end, plt, pose, save_figure, style_axes, time_ms, zones_of)
+                    ZONE_MIN_SHARE, car_polygons, draw_polygon, mark_t_end, plt, pose, save_figure, saved_polygons,
+                    style_axes, time_ms, zones_of)
 
 __all__ = [
     "EXAMPLE_FIGURES",
@@ -48,6 +51,9 @@ __all__ = [
 #: Names of the example-collision figures (output keys of :func:`plot_example`).
 EXAMPLE_FIGURES = ("fig12b_energy_time", "fig13a_summed_deformation", "fig13b_crush_contour", "fig14_occupant",
                    "fig15_zone_depth_force", "fig16_zone_work", "fig_top_view")
+
+#: The figures drawn with the cars' polygons (saved with the example, ``polygons`` of its summary).
+NEEDS_POLYGONS = {"fig13b_crush_contour", "fig15_zone_depth_force", "fig_top_view"}
 
 
 def _active_zones(timeseries: pd.DataFrame) -> list[str]:
@@ -110,7 +116,7 @@ def fig13a_summed_deformation(timeseries: pd.DataFrame, summary: Mapping[str, fl
     return fig
 
 
-def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame) -> pd.DataFrame:
+def zone_coverage(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataFrame) -> pd.DataFrame:
     """Width of each struck-car side zone covered by the striking car's outline, per time step.
 
     The striking car's undeformed outline at its pose is intersected with each side zone in
@@ -118,8 +124,9 @@ def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFra
 
     Parameters
     ----------
-    scenario : Scenario or mapping
-        The scenario of the run (rebuilds its cars with :func:`sidecrash.simulation.build_model`).
+    polygons : mapping
+        The cars' polygons in their own frames, as the run saves them
+        (:func:`sidecrash.simulation.outline_polygons`, ``SimulationResult.polygons``).
     timeseries : pandas.DataFrame
         Its time histories (poses ``x_*_m``, ``y_*_m``, ``psi_*_rad``).
 
@@ -131,19 +138,14 @@ def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFra
         [m] in ``attrs["width_m"]`` and the zones' extents (u_front, u_rear) along B [m] in
         ``attrs["u_m"]``.
     """
-    from ..simulation import build_model
-
-    scenario = scenario if isinstance(scenario, Scenario) else Scenario.from_dict(scenario)
-    setup = build_model(scenario)
-    contact = setup.model.contact
-    struck = setup.struck
-    names = list(struck.zone_names)
+    struck = polygons["B"]
+    names = list(struck["zone_names"])
     n = len(timeseries)
     covered = np.zeros((n, len(names)))
     for i in range(n):
         pose_a, pose_b = pose(timeseries, "A", i), pose(timeseries, "B", i)
-        outline_a, _ = contact.outlines(pose_a, pose_b)
-        _, zones_b = contact.zone_polygons(pose_a, pose_b)
+        outline_a, _ = car_polygons(polygons, "A", pose_a)
+        _, zones_b = car_polygons(polygons, "B", pose_b)
         axis = np.array([np.cos(pose_b[2]), np.sin(pose_b[2])])
         for k, zone in enumerate(zones_b):
             overlap = shapely.intersection(outline_a, zone)
@@ -155,9 +157,8 @@ def zone_coverage(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFra
     for k, name in enumerate(names):
         frame[f"w_{name}_m"] = covered[:, k]
         frame[f"w_max_{name}_m"] = np.maximum.accumulate(covered[:, k])
-    frame.attrs["width_m"] = {z.name: float(z.width_m) for z in struck.zones}
-    frame.attrs["u_m"] = {z.name: (float(z.polygon_m[:, 0].max()), float(z.polygon_m[:, 0].min()))
-                          for z in struck.zones}
+    frame.attrs["width_m"] = {name: float(w) for name, w in zip(names, struck["zone_width_m"])}
+    frame.attrs["u_m"] = {name: (float(front), float(rear)) for name, (front, rear) in zip(names, struck["zone_u_m"])}
     return frame
 
 
@@ -186,14 +187,15 @@ def _contour_instants(timeseries: pd.DataFrame, summary: Mapping[str, float]) ->
     return [(label, int(np.argmin(np.abs(t - when)))) for label, when in instants]
 
 
-def fig13b_crush_contour(scenario: Scenario | Mapping[str, Any], timeseries: pd.DataFrame,
+def fig13b_crush_contour(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataFrame,
                          summary: Mapping[str, float], min_fraction: float = MIN_COVERED_FRACTION) -> Figure:
     """Fig. 13b: contour of the struck side's crush along the car at several instants.
 
     Each zone's crush c_Bs is drawn as a level over the zone's extent along the car, where it
     is defined (:func:`defined_crush_m`); zones not covered enough are shaded and labelled.
+    ``polygons`` are the cars' polygons the run saved (:func:`zone_coverage`).
     """
-    coverage = zone_coverage(scenario, timeseries)
+    coverage = zone_coverage(polygons, timeseries)
     crush = defined_crush_m(timeseries, coverage, min_fraction)
     extents = coverage.attrs["u_m"]
     zones = list(extents)
@@ -297,12 +299,6 @@ def fig16_zone_work(timeseries: pd.DataFrame, summary: Mapping[str, float]) -> F
     return fig
 
 
-def _placed(outline_m: np.ndarray, zones_m: np.ndarray, pose_: tuple[float, float, float]):
-    """A car's outline (shapely Polygon) and zones (array of Polygons) at a pose (x_C [m], y_C [m],
-    psi [rad]) from their rings in the car's frame [m], as the contact model places them."""
-    return shapely.Polygon(place(outline_m, *pose_)), shapely.polygons(place(zones_m, *pose_))
-
-
 def fig_top_view(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataFrame,
                  summary: Mapping[str, float]) -> Figure:
     """Top view of both cars and their zones at first contact and at t_END.
@@ -320,8 +316,6 @@ def fig_top_view(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataF
     summary : mapping
         The run's summary (``t_contact_s``, ``t_END_s`` [s]).
     """
-    local = {car: (np.asarray(polygons[car]["outline_m"], dtype=float),
-                   np.asarray(polygons[car]["zones_m"], dtype=float)) for car in ("A", "B")}
     zone_names = list(polygons["B"]["zone_names"])
     t = timeseries["t_s"].to_numpy(dtype=float)
     instants = (("first contact", summary.get("t_contact_s", t[0])), ("$t_{END}$", summary.get("t_END_s", t[-1])))
@@ -332,8 +326,8 @@ def fig_top_view(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataF
         when = float(when) if when is not None and np.isfinite(when) else float(t[0])
         index = int(np.argmin(np.abs(t - when)))
         pose_a, pose_b = pose(timeseries, "A", index), pose(timeseries, "B", index)
-        outline_a, zones_a = _placed(*local["A"], pose_a)
-        outline_b, zones_b = _placed(*local["B"], pose_b)
+        outline_a, zones_a = car_polygons(polygons, "A", pose_a)
+        outline_b, zones_b = car_polygons(polygons, "B", pose_b)
         for k, zone in enumerate(zones_b):
             draw_polygon(ax, zone, facecolor=colours(k % ZONE_COLOURS), alpha=ZONE_ALPHA, edgecolor="k", lw=THIN_LINE_WIDTH)
             if k < len(zone_names) and not zone.is_empty:
@@ -366,27 +360,19 @@ def plot_example(timeseries_path: str | Path, summary_path: str | Path, outputs:
     timeseries = pd.read_parquet(timeseries_path)
     data = json.loads(Path(summary_path).read_text(encoding="utf-8"))
     summary = data["summary"]
+    polygons = saved_polygons(data) if set(outputs) & NEEDS_POLYGONS else None
     crush = None
     if "fig15_zone_depth_force" in outputs:
-        crush = defined_crush_m(timeseries, zone_coverage(data["scenario"], timeseries))
+        crush = defined_crush_m(timeseries, zone_coverage(polygons, timeseries))
     makers = {
         "fig12b_energy_time": lambda: fig12b_energy_time(timeseries, summary),
         "fig13a_summed_deformation": lambda: fig13a_summed_deformation(timeseries, summary),
-        "fig13b_crush_contour": lambda: fig13b_crush_contour(data["scenario"], timeseries, summary),
+        "fig13b_crush_contour": lambda: fig13b_crush_contour(polygons, timeseries, summary),
         "fig14_occupant": lambda: fig14_occupant(timeseries, summary),
         "fig15_zone_depth_force": lambda: fig15_zone_depth_force(timeseries, summary, crush),
         "fig16_zone_work": lambda: fig16_zone_work(timeseries, summary),
-        "fig_top_view": lambda: fig_top_view(_saved_polygons(data), timeseries, summary),
+        "fig_top_view": lambda: fig_top_view(polygons, timeseries, summary),
     }
     for name, path in outputs.items():
         save_figure(makers[name](), path, dpi)
 
-
-def _saved_polygons(data: Mapping[str, Any]) -> Mapping[str, Any]:
-    """The car-frame polygons saved beside the example's summary (key ``polygons``)."""
-    polygons = data.get("polygons")
-    if not isinstance(polygons, Mapping) or set(polygons) != {"A", "B"}:
-        raise InputError("polygons", None if polygons is None else sorted(polygons),
-                         "the cars' polygons of the example run (sidecrash.simulation.outline_polygons) in its "
-                         "summary JSON; re-run simulate_example")
-    return polygons

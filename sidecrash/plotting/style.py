@@ -22,10 +22,14 @@ import pandas as pd  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
+import shapely  # noqa: E402
+
 from ..atomic import atomic_write  # noqa: E402
+from ..contact import place  # noqa: E402
+from ..errors import InputError  # noqa: E402
 
 __all__ = ["plt", "DEFAULT_DPI", "DEFAULT_PLOTS", "save_figure", "style_axes", "mark_t_end", "time_ms", "zones_of",
-           "pose", "draw_polygon"]
+           "pose", "draw_polygon", "car_polygons", "saved_polygons"]
 
 #: Seconds per millisecond [s/ms] (time axes are in ms).
 S_PER_MS = 1.0e-3
@@ -184,3 +188,42 @@ def draw_polygon(ax, polygon, **style) -> None:
     if polygon is None or polygon.is_empty:
         return
     ax.add_patch(PolygonPatch(np.asarray(polygon.exterior.coords), closed=True, **style))
+
+
+def car_polygons(polygons: Mapping[str, Mapping[str, Any]], car: str, pose_: tuple[float, float, float]):
+    """A car's outline (shapely Polygon) and zones (array of shapely Polygons) at a pose.
+
+    Parameters
+    ----------
+    polygons : mapping
+        The cars' polygons in their own frames [m] as a run saves them
+        (:func:`sidecrash.simulation.outline_polygons`, ``SimulationResult.polygons``).
+    car : str
+        "A" or "B".
+    pose_ : tuple
+        CG position x_C, y_C [m] and heading psi [rad] (:func:`pose`).
+
+    Returns
+    -------
+    tuple
+        (outline, zones), placed as the contact model places them (:func:`sidecrash.contact.place`).
+    """
+    local = polygons[car]
+    return (shapely.Polygon(place(np.asarray(local["outline_m"], dtype=float), *pose_)),
+            shapely.polygons(place(np.asarray(local["zones_m"], dtype=float), *pose_)))
+
+
+def saved_polygons(data: Mapping[str, Any]) -> Mapping[str, Any]:
+    """The cars' polygons saved in an example's summary JSON (key ``polygons``).
+
+    Raises
+    ------
+    InputError
+        When the summary has none (written before the polygons were saved).
+    """
+    polygons = data.get("polygons")
+    if not isinstance(polygons, Mapping) or set(polygons) != {"A", "B"}:
+        raise InputError("polygons", None if polygons is None else sorted(polygons),
+                         "the cars' polygons of the example run (sidecrash.simulation.outline_polygons) in its "
+                         "summary JSON; re-run simulate_example")
+    return polygons

@@ -1,5 +1,5 @@
-"""sidecrash.plotting.example: Figs. 13a/13b, the zone-crush definition, the top view from the
-saved polygons, the example figures written."""
+"""sidecrash.plotting.example: Figs. 13a/13b, the zone-crush definition and the top view from the
+saved polygons (refused without them), the example figures written."""
 from __future__ import annotations
 
 import json
@@ -30,7 +30,7 @@ def test_summed_deformation_is_the_decrease_of_the_cg_distance(default_result):
 
 def test_zone_crush_is_defined_only_where_covered(default_result):
     ts = default_result.timeseries
-    coverage = example.zone_coverage(default_result.scenario, ts)
+    coverage = example.zone_coverage(default_result.polygons, ts)
     widths = coverage.attrs["width_m"]
     final = {z: coverage[f"w_max_{z}_m"].iloc[-1] / widths[z] for z in widths}
     # the striking car's front (1.8 m wide, centred on B3) covers the front door, only the edge of the wing
@@ -43,7 +43,7 @@ def test_zone_crush_is_defined_only_where_covered(default_result):
 
 
 def test_crush_contour_shows_every_zone(default_result):
-    fig = example.fig13b_crush_contour(default_result.scenario, default_result.timeseries, default_result.summary)
+    fig = example.fig13b_crush_contour(default_result.polygons, default_result.timeseries, default_result.summary)
     ax = fig.axes[0]
     labels = {t.get_text() for t in ax.texts}
     assert set(default_result.zone_names) <= labels
@@ -92,10 +92,21 @@ def test_example_figures_are_written_from_the_saved_outputs(tmp_path, default_re
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_top_view_without_saved_polygons_is_refused(tmp_path, default_result):
+def test_figures_of_the_cars_without_saved_polygons_are_refused(tmp_path, default_result):
     default_result.timeseries.to_parquet(tmp_path / "ts.parquet")
     (tmp_path / "ex.json").write_text(json.dumps({"scenario": default_result.scenario.to_dict(),
                                                   "summary": default_result.summary}))
-    with pytest.raises(InputError, match="polygons"):
-        example.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", {"fig_top_view": tmp_path / "top.png"})
-    assert not (tmp_path / "top.png").exists()
+    for name in sorted(example.NEEDS_POLYGONS):
+        with pytest.raises(InputError, match="polygons"):
+            example.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", {name: tmp_path / "fig.png"})
+        assert not (tmp_path / "fig.png").exists()
+    # the figures of the time histories alone need none
+    example.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", {"fig14_occupant": tmp_path / "fig14.png"})
+    assert (tmp_path / "fig14.png").exists()
+
+
+def test_zone_widths_and_extents_are_the_struck_cars(default_result):
+    coverage = example.zone_coverage(json.loads(json.dumps(default_result.polygons)), default_result.timeseries)
+    struck = build_model(default_result.scenario).struck
+    assert coverage.attrs["width_m"] == {z.name: z.width_m for z in struck.zones}
+    assert coverage.attrs["u_m"] == {z.name: (z.polygon_m[:, 0].max(), z.polygon_m[:, 0].min()) for z in struck.zones}
