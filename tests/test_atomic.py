@@ -34,7 +34,8 @@ def test_permissions_follow_the_umask(tmp_path):
 
 def test_json_csv_and_parquet_are_byte_stable(tmp_path):
     data = {"b": 1.5, "a": [1, 2], "nan": float("nan")}
-    one, two = atomic.atomic_write_json(tmp_path / "1.json", data), atomic.atomic_write_json(tmp_path / "2.json", dict(data))
+    one = atomic.atomic_write_json(tmp_path / "1.json", data)
+    two = atomic.atomic_write_json(tmp_path / "2.json", dict(data))
     assert one.read_bytes() == two.read_bytes() and list(json.loads(one.read_text())) == ["a", "b", "nan"]
     frame = pd.DataFrame({"x": [0.1, 0.2], "s": ["p", "q"]})
     for write, suffix in ((atomic.atomic_write_csv, "csv"), (atomic.atomic_write_parquet, "parquet")):

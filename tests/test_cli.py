@@ -49,7 +49,8 @@ def test_unknown_option_is_one_line_and_status_2(command, capsys):
     assert code == EXIT_BAD_INPUT
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
     # the command's parser, or the top-level one for unrecognized arguments after a full command
-    assert err.startswith((f"sidecrash {command}: error:", "sidecrash: error: unrecognized arguments: --no-such-option"))
+    assert err.startswith((f"sidecrash {command}: error:",
+                           "sidecrash: error: unrecognized arguments: --no-such-option"))
 
 
 @pytest.mark.parametrize("argv, needle", [
