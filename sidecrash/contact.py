@@ -63,6 +63,7 @@ regions (the body outlines); all pairs share that normal. With fewer or more tha
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,14 +71,14 @@ import shapely
 
 from .vehicle import Vehicle
 
-__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS"]
+__all__ = ["SeriesTable", "ContactModel", "ContactHistory", "ContactState", "PAIR_FIELDS", "AREA_EPS_m2", "place"]
 
 #: Grid points of the tabulated series characteristics [-].
 _TABLE_POINTS = 4001
 #: Bisection iterations used to tabulate the series split [-] (2^-50 of the depth range).
 _BISECTION_STEPS = 50
 #: Areas below this are treated as no overlap [m^2].
-_AREA_EPS_m2 = 1e-10
+AREA_EPS_m2 = 1e-10
 
 
 @dataclass(frozen=True)
@@ -113,20 +114,11 @@ class SeriesTable:
         Tables are cached by the zones' characteristics, so a study that simulates many
         collisions with one parameter set builds them once per process.
         """
-        def key(car: Vehicle):
-            return (car.elastic_fraction, car.elastic_limit_m) + tuple(
-                (z.width_m, z.depth_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2) for z in car.zones)
-
-        cache_key = (key(striking), key(struck))
-        table = _TABLE_CACHE.get(cache_key)
-        if table is None:
-            if len(_TABLE_CACHE) >= _TABLE_CACHE_SIZE:
-                _TABLE_CACHE.pop(next(iter(_TABLE_CACHE)))
-            table = _TABLE_CACHE[cache_key] = cls._tabulate(striking, struck)
-        return table
+        return _cached_table(_ByCharacteristics(striking), _ByCharacteristics(struck))
 
     @classmethod
     def _tabulate(cls, striking: Vehicle, struck: Vehicle) -> "SeriesTable":
+        """Tabulate without the cache (:meth:`build` caches)."""
         za, zb = striking.zones, struck.zones
         d_max = max(z.depth_m for z in za) + max(z.depth_m for z in zb)
         d = np.linspace(0.0, d_max, _TABLE_POINTS)
@@ -210,9 +202,48 @@ class SeriesTable:
         return f, c_a, c_b, ratio_a, ratio_b
 
 
-#: Series tables by zone characteristics (see :meth:`SeriesTable.build`), oldest dropped first.
-_TABLE_CACHE: dict = {}
-_TABLE_CACHE_SIZE = 32
+def place(local_m: np.ndarray, x_c: float, y_c: float, psi: float) -> np.ndarray:
+    """Points in a car's frame (relative to its CG, local axes) [m] -> global coordinates [m].
+
+    Parameters
+    ----------
+    local_m : ndarray (..., 2)
+        Points or rings relative to the CG in the car's axes [m].
+    x_c, y_c : float
+        Global CG position [m].
+    psi : float
+        Heading [rad].
+    """
+    c, s = np.cos(psi), np.sin(psi)
+    return local_m @ np.array([[c, s], [-s, c]]) + np.array([x_c, y_c])
+
+
+#: Series tables kept per process (see :meth:`SeriesTable.build`) [-].
+TABLE_CACHE_SIZE = 32
+
+
+class _ByCharacteristics:
+    """A car compared and hashed by what its series tables depend on: the elastic fraction and
+    limit and each zone's width, depth and eq.-10 coefficients (the cache key of the tables)."""
+
+    __slots__ = ("car", "key")
+
+    def __init__(self, car: Vehicle):
+        self.car = car
+        self.key = (car.elastic_fraction, car.elastic_limit_m) + tuple(
+            (z.width_m, z.depth_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2) for z in car.zones)
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, _ByCharacteristics) and self.key == other.key
+
+
+@functools.lru_cache(maxsize=TABLE_CACHE_SIZE)
+def _cached_table(striking: _ByCharacteristics, struck: _ByCharacteristics) -> SeriesTable:
+    """The series table of two cars, tabulated once per combination of characteristics."""
+    return SeriesTable._tabulate(striking.car, struck.car)
 
 
 @dataclass
@@ -351,6 +382,19 @@ class ContactModel:
         Velocity term of eq. 7 per unit contact width [N s/m^2] (0 in the paper).
     struck_side_sign : float
         +1 when the struck car is hit on its left side, -1 on its right side.
+
+    Attributes
+    ----------
+    outline_a_m, outline_b_m : ndarray (n + 1, 2)
+        Closed outline rings of A and B relative to each car's CG in its axes [m].
+    zones_a_m, zones_b_m : ndarray (n_zones, m + 1, 2)
+        Closed zone rings of A and B, likewise [m] (shorter rings padded by repeating their
+        closing point); :func:`place` puts them at a pose.
+    rects_b_m : ndarray (n_zones_b, 4) or None
+        Bounds (u_min, v_min, u_max, v_max) of B's zones relative to its CG [m] when they are all
+        rectangles aligned with its axes (the overlaps are then clipped as rectangles), else None.
+    initial_share_b : ndarray (n_pairs,)
+        Share c_B / (c_A + c_B) of each pair at first touch [-].
     """
 
     def __init__(self, striking: Vehicle, struck: Vehicle, friction: float, friction_speed_m_s: float,
@@ -367,14 +411,14 @@ class ContactModel:
         self.pair_s = np.tile(np.arange(nb), na)
         self.n_pairs = na * nb
         # Closed rings of the zones and outlines relative to each car's CG, in local axes.
-        self._zones_a = self._rings(striking)
-        self._zones_b = self._rings(struck)
-        self._outline_a = self._close(striking.outline_m - striking.cg_m)
-        self._outline_b = self._close(struck.outline_m - struck.cg_m)
-        self._rects_b = self._axis_rectangles(struck)
+        self.zones_a_m = self._rings(striking)
+        self.zones_b_m = self._rings(struck)
+        self.outline_a_m = self._close(striking.outline_m - striking.cg_m)
+        self.outline_b_m = self._close(struck.outline_m - struck.cg_m)
+        self.rects_b_m = self._axis_rectangles(struck)
         # Share c_B / (c_A + c_B) of each pair at first touch (ratio of the initial slopes).
         _, _, slope_a = self.table.loading(np.arange(self.n_pairs), np.zeros(self.n_pairs))
-        self._initial_share_b = 1.0 - slope_a
+        self.initial_share_b = 1.0 - slope_a
 
     @staticmethod
     def _close(poly: np.ndarray) -> np.ndarray:
@@ -405,8 +449,8 @@ class ContactModel:
 
     def _overlaps(self, za: np.ndarray, cand: np.ndarray, pose_b) -> np.ndarray:
         """Intersections (global coordinates) of the candidate pairs' zones."""
-        if self._rects_b is None:
-            zb = self._place(self._zones_b, *pose_b)
+        if self.rects_b_m is None:
+            zb = place(self.zones_b_m, *pose_b)
             return shapely.intersection(shapely.polygons(za[self.pair_r[cand]]), shapely.polygons(zb[self.pair_s[cand]]))
         # Struck zones are axis-aligned rectangles in B's frame: clip the striking zones there.
         x_b, y_b, psi_b = pose_b
@@ -417,7 +461,7 @@ class ContactModel:
         pair_s = self.pair_s[cand]
         for s_zone in np.unique(pair_s):
             m = pair_s == s_zone
-            out[m] = shapely.clip_by_rect(polys_a[m], *self._rects_b[s_zone])
+            out[m] = shapely.clip_by_rect(polys_a[m], *self.rects_b_m[s_zone])
         # Back to global coordinates.
         return shapely.transform(out, lambda xy: xy @ np.array([[c, s], [-s, c]]) + np.array([x_b, y_b]))
 
@@ -429,21 +473,15 @@ class ContactModel:
         """Outward unit normal of the struck side of car B in the global frame [-]."""
         return self.side_sign * np.array([-np.sin(psi_b_rad), np.cos(psi_b_rad)])
 
-    @staticmethod
-    def _place(local: np.ndarray, x_c: float, y_c: float, psi: float) -> np.ndarray:
-        """Local coordinates relative to the CG -> global coordinates [m]."""
-        c, s = np.cos(psi), np.sin(psi)
-        return local @ np.array([[c, s], [-s, c]]) + np.array([x_c, y_c])
-
     def outlines(self, pose_a, pose_b):
         """Global outlines of both cars as shapely polygons (pose = x_C, y_C, psi)."""
-        return (shapely.Polygon(self._place(self._outline_a, *pose_a)),
-                shapely.Polygon(self._place(self._outline_b, *pose_b)))
+        return (shapely.Polygon(place(self.outline_a_m, *pose_a)),
+                shapely.Polygon(place(self.outline_b_m, *pose_b)))
 
     def zone_polygons(self, pose_a, pose_b):
         """Global zone polygons of both cars (shapely arrays), for plots and checks."""
-        return (shapely.polygons(self._place(self._zones_a, *pose_a)),
-                shapely.polygons(self._place(self._zones_b, *pose_b)))
+        return (shapely.polygons(place(self.zones_a_m, *pose_a)),
+                shapely.polygons(place(self.zones_b_m, *pose_b)))
 
     def _normal(self, ring_a: np.ndarray, ring_b: np.ndarray, history: ContactHistory, c_a, c_b) -> np.ndarray:
         """Contact normal from the two crossing points of the body outlines (closed rings)."""
@@ -474,12 +512,12 @@ class ContactModel:
         ``diagnostics`` adds the per-pair arrays; ``update_normal=False`` reuses the normal of
         the history (the integrator freezes it within a time step, like the crush history).
         """
-        ring_a = self._place(self._outline_a, *pose_a)
-        ring_b = self._place(self._outline_b, *pose_b)
+        ring_a = place(self.outline_a_m, *pose_a)
+        ring_b = place(self.outline_b_m, *pose_b)
         if (ring_a.max(axis=0) < ring_b.min(axis=0)).any() or (ring_b.max(axis=0) < ring_a.min(axis=0)).any():
             return self._no_contact(history, diagnostics)
-        za = self._place(self._zones_a, *pose_a)
-        zb = self._place(self._zones_b, *pose_b)
+        za = place(self.zones_a_m, *pose_a)
+        zb = place(self.zones_b_m, *pose_b)
         lo_a, hi_a = za.min(axis=1), za.max(axis=1)
         lo_b, hi_b = zb.min(axis=1), zb.max(axis=1)
         boxes = ((lo_a[:, None, :] <= hi_b[None, :, :]) & (lo_b[None, :, :] <= hi_a[:, None, :])).all(axis=2)
@@ -488,7 +526,7 @@ class ContactModel:
             return self._no_contact(history, diagnostics)
         overlap = self._overlaps(za, cand, pose_b)
         area_c = shapely.area(overlap)
-        keep = area_c > _AREA_EPS_m2
+        keep = area_c > AREA_EPS_m2
         if not keep.any():
             return self._no_contact(history, diagnostics)
         active = cand[keep]
@@ -511,7 +549,7 @@ class ContactModel:
         # proportion c_B : c_A of the series split (at first touch, that of the initial slopes);
         # mid-chord across the normal.
         split = ca + cb
-        share_b = np.where(split > 0, cb / np.where(split > 0, split, 1.0), self._initial_share_b[active])
+        share_b = np.where(split > 0, cb / np.where(split > 0, split, 1.0), self.initial_share_b[active])
         xi_p = xi_max - share_b * (xi_max - xi_min)
         tau_p = 0.5 * (tau_lo + tau_hi)
         px = xi_p * n[0] + tau_p * t[0]

@@ -17,7 +17,8 @@ import shapely
 
 from . import energy, injury
 from . import tyre as tyre_model
-from .collision import BODY_FIELDS, CollisionModel, TyreSet, integrate_collision
+from .collision import (CAR_A, CAR_B, N_BODY, OMEGA, PSI, VX, VY, X, Y, CollisionModel, StateLayout, TyreSet,
+                        integrate_collision)
 from .units import KMH_TO_M_S
 from .contact import ContactModel
 from .errors import InputError
@@ -27,7 +28,7 @@ from .params import load_parameter_set
 from .scenario import Scenario
 from .vehicle import Vehicle, rotation, vehicle_from_params
 
-__all__ = ["SimulationResult", "simulate", "build_model"]
+__all__ = ["SimulationResult", "simulate", "build_model", "outline_polygons"]
 
 _CARS = ("A", "B")
 
@@ -43,12 +44,18 @@ class SimulationResult:
     timeseries : pandas.DataFrame
         One row per time step (column ``t_s``), names carry units.
     scenario : Scenario
+    zone_names : list of str
+        The struck car's zones B1, B2, ... in the order of its columns.
+    polygons : dict
+        Outlines and zones of both cars in their own frames (:func:`outline_polygons`), what
+        the top view draws at the poses of the time histories; JSON-ready.
     """
 
     summary: dict[str, float]
     timeseries: pd.DataFrame
     scenario: Scenario
     zone_names: list[str] = field(default_factory=list)
+    polygons: dict[str, dict[str, list]] = field(default_factory=dict)
 
     def plot(self, path=None, dpi: int = 150):
         """Quick look at this run (:func:`sidecrash.animation.quick_look`): the Figure, or the
@@ -123,9 +130,12 @@ def _initial_state(striking: Vehicle, struck: Vehicle, sc: Scenario, side_sign: 
     if sideways[0] > 0:  # the perpendicular with a rearward component along B's u axis
         sideways = -sideways
     travel = math.cos(crab) * heading_a + math.sin(crab) * sideways
-    y0 = np.zeros(2 * len(BODY_FIELDS))
-    y0[:6] = [cg_a[0], cg_a[1], psi_a, v_a * travel[0], v_a * travel[1], 0.0]
-    y0[6:] = [cg_b[0], cg_b[1], psi_b, v_b * math.cos(psi_b), v_b * math.sin(psi_b), 0.0]
+    y0 = np.zeros(2 * N_BODY)
+    body_a, body_b = y0[StateLayout.body(CAR_A)], y0[StateLayout.body(CAR_B)]
+    body_a[X], body_a[Y], body_a[PSI] = cg_a[0], cg_a[1], psi_a
+    body_a[VX], body_a[VY], body_a[OMEGA] = v_a * travel[0], v_a * travel[1], 0.0
+    body_b[X], body_b[Y], body_b[PSI] = cg_b[0], cg_b[1], psi_b
+    body_b[VX], body_b[VY], body_b[OMEGA] = v_b * math.cos(psi_b), v_b * math.sin(psi_b), 0.0
     return y0
 
 
@@ -166,8 +176,8 @@ def build_model(scenario: Scenario) -> _Setup:
         tyres = tuple(groups) or None
     model = CollisionModel(striking, struck, contact, tyres)
     y0_kin = _initial_state(striking, struck, scenario, side_sign)
-    y0 = np.zeros(model.n_states)
-    y0[: y0_kin.size] = y0_kin
+    y0 = np.zeros(model.layout.n_states)  # work integrals and crushes start at zero
+    y0[: model.layout.n_kinematic] = y0_kin
     return _Setup(scenario, params, striking, struck, model, y0, side_sign)
 
 
@@ -195,7 +205,7 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
     setup = build_model(scenario)
     solver = scenario["solver"]
     compiled = solver["backend"] == "compiled"
-    history = setup.model.contact.new_history(setup.y0[2 + len(BODY_FIELDS)])
+    history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
     if compiled:
         from . import kernel
 
@@ -213,25 +223,60 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
                              columns=[*frame.columns, *occ_columns])
         summary.update(occ_summary)
     summary = {k: summary[k] for k in sorted(summary)}
-    return SimulationResult(summary, frame, scenario, setup.struck.zone_names)
+    return SimulationResult(summary, frame, scenario, setup.struck.zone_names, outline_polygons(setup.model))
+
+
+def outline_polygons(model: CollisionModel) -> dict[str, dict[str, list]]:
+    """Outlines and zones of both cars in their own frames, as JSON-ready lists.
+
+    Placed at a car's pose (CG position and heading from the time histories) with
+    :func:`sidecrash.contact.place`, they are the polygons the contact model intersects, exactly
+    (JSON keeps every float64), so a figure drawn from them needs no model.
+
+    Parameters
+    ----------
+    model : CollisionModel
+        The run's model (its struck car mirrored for a right-side impact).
+
+    Returns
+    -------
+    dict
+        ``{"A": {...}, "B": {...}}``, each with ``outline_m`` (closed ring, (n + 1) points
+        [u, v] relative to the car's CG in its axes [m]), ``zones_m`` (closed zone rings, padded
+        to one length by repeating their closing point [m]), ``zone_names``, ``zone_width_m``
+        (each zone's width b [m], eq. 24) and ``zone_u_m`` (each zone's extent (u_front, u_rear)
+        along the car in its own frame [m]).
+    """
+    contact = model.contact
+    rings = ((contact.outline_a_m, contact.zones_a_m), (contact.outline_b_m, contact.zones_b_m))
+    return {name: {"outline_m": outline.tolist(), "zones_m": zones.tolist(), "zone_names": list(car.zone_names),
+                   "zone_width_m": [float(z.width_m) for z in car.zones],
+                   "zone_u_m": [[float(z.polygon_m[:, 0].max()), float(z.polygon_m[:, 0].min())] for z in car.zones]}
+            for name, car, (outline, zones) in zip(("A", "B"), model.cars, rings)}
 
 
 def _occupant(setup: _Setup, run, books, compiled: bool):
     params = setup.params
     solids = dummy_from_params(params.get("dummy"))
     struck = setup.struck
-    body, rate = setup.model.states(run, 1), setup.model.rates(run, 1)
+    body, rate = setup.model.states(run, CAR_B), setup.model.rates(run, CAR_B)
     zone_u = np.array([[z.polygon_m[:, 0].max(), z.polygon_m[:, 0].min()] for z in struck.zones])
     order = np.argsort(-zone_u[:, 0])
     depths = books.zone_depth_m[:, order]
     frame = {}
     summary = {}
     results = {}
+    integrators = None
+    if compiled:
+        from . import kernel
+
+        integrators = kernel.SOLID_INTEGRATORS
     for name, solid in solids.items():
         intrusion = station_depth(solid.u_m, zone_u[order], depths, EDGE_BLEND_m)
         car = OccupantInput(run.t_s, body.psi_rad, body.omega_rad_s, rate.alpha_rad_s2,
                             np.column_stack([rate.ax_m_s2, rate.ay_m_s2]), struck.cg_m, setup.side_sign, intrusion)
-        res = simulate_solid(solid, car, near_side=setup.scenario["occupant"]["position"] == "near", compiled=compiled)
+        res = simulate_solid(solid, car, near_side=setup.scenario["occupant"]["position"] == "near",
+                             integrators=integrators)
         results[name] = res
         frame[f"u_{name}_m"] = res.u_m
         frame[f"v_{name}_m"] = res.v_m

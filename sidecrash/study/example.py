@@ -49,11 +49,14 @@ def write_example(overrides: Mapping[str, Any] | None, timeseries_path: str | Pa
                   metadata: Mapping[str, str] | None = None, simulate: Simulate = simulate_one) -> None:
     """Simulate the example collision and write its time histories (Parquet) and summary (JSON).
 
-    The JSON holds ``scenario`` (the full scenario data), ``scenario_id`` and ``summary``;
+    The JSON holds ``scenario`` (the full scenario data), ``scenario_id``, ``zone_names``,
+    ``summary`` and ``polygons`` (the cars' outlines and zones in their own frames,
+    :func:`sidecrash.simulation.outline_polygons`, from which the figures draw the top view);
     ``metadata`` is the Parquet file's key-value metadata.
     """
     result = simulate_example(overrides, simulate)
     data = result.scenario.to_dict()
     atomic_write_parquet(timeseries_path, result.timeseries, metadata)
     atomic_write_json(summary_path, {"scenario": data, ID_COLUMN: scenario_id(data),
-                                     "zone_names": list(result.zone_names), "summary": result.summary})
+                                     "zone_names": list(result.zone_names), "summary": result.summary,
+                                     "polygons": result.polygons})

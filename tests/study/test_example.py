@@ -1,4 +1,4 @@
-"""The example collision (sidecrash.study.example) and its figures."""
+"""The example collision (sidecrash.study.example); its figures: tests/plotting/test_example.py."""
 from __future__ import annotations
 
 import json
@@ -6,20 +6,9 @@ import json
 import pandas as pd
 import pytest
 
-from sidecrash import plotting
 from sidecrash.errors import InputError
 from sidecrash.study import example
 from sidecrash.study.grid import scenario_id
-
-
-def test_example_figures_are_written(tmp_path, default_result):
-    default_result.timeseries.to_parquet(tmp_path / "ts.parquet")
-    (tmp_path / "ex.json").write_text(json.dumps({"scenario": default_result.scenario.to_dict(),
-                                                  "summary": default_result.summary}))
-    outputs = {name: tmp_path / f"{name}.png" for name in plotting.EXAMPLE_FIGURES}
-    plotting.plot_example(tmp_path / "ts.parquet", tmp_path / "ex.json", outputs, dpi=40)
-    for path in outputs.values():
-        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_example_scenario_names_a_bad_override():
@@ -44,4 +33,5 @@ def test_write_example_writes_what_the_given_simulate_returns(tmp_path, default_
     stored = json.loads((tmp_path / "ex.json").read_text())
     assert stored["scenario_id"] == scenario_id(default_result.scenario)
     assert stored["summary"] == json.loads(json.dumps(default_result.summary))
+    assert stored["polygons"] == json.loads(json.dumps(default_result.polygons))  # the figures draw the cars from these
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "ts.parquet"), default_result.timeseries)
