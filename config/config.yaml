@@ -47,7 +47,7 @@ example:                         # the example collision of Figs. 12b-16 and the
 experiments:                     # measured crash tests beside the model (Figs. 18-19, Table 5)
   tests: []                      # [] = none; entries (relative paths: to the working directory), e.g.
   #  - nhtsa: data/v09999          #   an NHTSA front-to-side download: folder, .EV5 or UDS-1992 file
-  #    options:                    #   optional, keyword arguments of sidecrash.experiment.metrics_from_test:
+  #    options:                    #   optional, sidecrash.crashtest.MetricOptions fields:
   #      params: sedan-2001        #     parameter set whose struck-car zones integrate the crush
   #      seat: "01"                #     dummy seat ("01" = driver)
   #      side: left                #     struck side (default: from the test's channels)

@@ -435,7 +435,7 @@ def fig_risk(simulations: pd.DataFrame, coefficients: pd.DataFrame, region: str,
     figure_number : str
         Paper figure number for the title (``"18"``).
     experiments : pandas.DataFrame, optional
-        Crash tests (:func:`sidecrash.study.experiments_table`): dark squares.
+        Crash tests (:func:`sidecrash.crashtest.experiments_table`): dark squares.
     experiment_coefficients : pandas.DataFrame, optional
         Their eq.-27 fit (:func:`sidecrash.riskfit.fit_coefficients_experiments`): a dark
         dashed curve where fitted; the legend says why not otherwise.

@@ -400,7 +400,7 @@ def fit_coefficients_experiments(experiments: pd.DataFrame, config: Mapping[str,
     Parameters
     ----------
     experiments : pandas.DataFrame
-        The experiments table (:func:`sidecrash.study.experiments_table`): ``status``,
+        The experiments table (:func:`sidecrash.crashtest.experiments_table`): ``status``,
         ``E_SI_kJ`` and the ``P_<region>_AIS<n>`` columns (a missing column counts as no test).
     config : Mapping
         The ``fit`` section (all keys of :data:`DEFAULT_FIT`).

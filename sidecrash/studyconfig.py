@@ -70,7 +70,7 @@ class CheckedConfig:
     grid : pandas.DataFrame
         The study grid (:func:`sidecrash.study.build_grid`).
     experiment_files : list of str
-        Inputs of the experiments rule (:func:`sidecrash.study.experiment_input_files`).
+        Inputs of the experiments rule (:func:`sidecrash.crashtest.experiment_input_files`).
     warnings : list of str
         Crash tests that cannot be read, when ``experiments.allow_failed_tests`` is true.
     """
@@ -202,7 +202,7 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
         The first problem, named by its config key (``study.base_scenario.occupant.risk_curves``,
         ``validation.params``, ``experiments.tests[0].nhtsa``, ...).
     """
-    from . import experiment, literature, nhtsa, riskfit, study
+    from . import crashtest, literature, riskfit, study
     from .calibration import load_spec
     from .scenario import Scenario
 
@@ -230,13 +230,13 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
         raise InputError(field_name, exc.value, exc.allowed) from None
 
     experiments = config["experiments"]
-    entries = study.check_experiments(experiments, cwd)  # also reads every metrics table
+    entries = crashtest.check_experiments(experiments, cwd)  # also reads every metrics table
     warnings = []
     for entry in entries:
         if entry.kind != "nhtsa":
             continue
         try:
-            experiment.require_side_test(nhtsa.read_test(entry.resolved))
+            crashtest.require_side_test(crashtest.read_test(entry.resolved))
         except InputError as exc:
             name = f"experiments.tests[{entry.index}].nhtsa"
             if not experiments["allow_failed_tests"]:
@@ -244,7 +244,7 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
                                  f"{exc.allowed} (or experiments.allow_failed_tests: true to record the test "
                                  "as failed and go on)") from None
             warnings.append(f"{name}: {exc} (recorded as failed: experiments.allow_failed_tests is true)")
-    files = study.experiment_input_files(experiments, cwd)
+    files = crashtest.experiment_input_files(experiments, cwd)
     literature.check_config(config["plots"]["reference_points"])
     _check_side_tests(config["side_tests"], cwd)
     _check_uncertainty(config["uncertainty"])

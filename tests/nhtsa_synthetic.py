@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sidecrash import nhtsa
+from sidecrash.crashtest import model
 
 #: Synthetic test numbers (no real test is meant).
 TEST_NO = 99146
@@ -106,16 +106,16 @@ def write_ev5(folder: Path, test_no: int = TEST_NO) -> Path:
                  "VEHCOM": "SYNTHETIC STRUCK CAR"}]
     occupant = {"VEHNO": STRUCK, "OCCLOC": DRIVER, "OCCTYP": "ER", "OCCCOM": "SYNTHETIC"}
     lines = [f"# Source: SYNTHETIC fixture, NOT NHTSA data - Test Number: {test_no}",
-             "----- EV5 -----", "----- TEST -----", _record(test, nhtsa.TEST_FIELDS),
+             "----- EV5 -----", "----- TEST -----", _record(test, model.TEST_FIELDS),
              "----- VEHICLE -----"]
-    lines += [_record(v, nhtsa.VEHICLE_FIELDS) for v in vehicles]
-    lines += ["----- OCCUPANT -----", _record(occupant, nhtsa.OCCUPANT_FIELDS),
+    lines += [_record(v, model.VEHICLE_FIELDS) for v in vehicles]
+    lines += ["----- OCCUPANT -----", _record(occupant, model.OCCUPANT_FIELDS),
               "----- INSTRUMENTATION -----"]
     t = time_s()
     for c in curves:
         lines.append(_record({**c, "XUNITS": "SEC", "PREFIL": 2800, "INIVEL": 0.0, "NFP": NFP,
                               "NLP": NLP, "DELT": DELT_US, "DASTAT": "AM", "CHSTAT": "P"},
-                             nhtsa.INSTRUMENTATION_FIELDS))
+                             model.INSTRUMENTATION_FIELDS))
         text = "".join(f"{ti:.6f}\t{v}\n" for ti, v in zip(t, _value_lines(c["values"])))
         (folder / f"v{test_no:05d}.{c['CURNO']:03d}").write_text(text)
     lines.append("----- END -----")

@@ -18,13 +18,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import sidecrash
-from sidecrash import nhtsa, studyconfig, yamlio
+from sidecrash import crashtest, studyconfig, yamlio
 from sidecrash.commands.simulate import parse_set
 from sidecrash.errors import InputError
 from sidecrash.scenario import DEFAULT_SCENARIO
 from sidecrash.simulation import build_model
 
-from test_experiment import write_side_test
+from side_test_synthetic import write_side_test
 
 ROOT = Path(__file__).resolve().parents[1]
 CI_CONFIG = ROOT / "config" / "ci.yaml"
@@ -290,7 +290,7 @@ def synthetic_test_text(tmp_path_factory):
 
 
 def _read_everything(folder: Path) -> None:
-    test = nhtsa.read_test(folder)
+    test = crashtest.read_test(folder)
     for number in list(test.instrumentation["CURNO"])[:3]:
         try:
             test.channel(int(number))
@@ -330,7 +330,7 @@ def test_mutated_ev5_and_channel_give_a_test_or_input_error(synthetic_test_text,
         (folder / ev5_name).write_text("\n".join(lines) + "\n", encoding="utf-8", errors="surrogateescape")
         (folder / channel_name).write_bytes(channel)
         try:
-            test = nhtsa.read_test(folder)
+            test = crashtest.read_test(folder)
             test.channel(7)
         except InputError as exc:
             _clean(exc)

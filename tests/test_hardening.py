@@ -19,12 +19,12 @@ import pandas as pd
 import pytest
 
 import sidecrash
-from sidecrash import limits, study, studyconfig, yamlio
+from sidecrash import crashtest, limits, study, studyconfig, yamlio
 from sidecrash.cli import main
 from sidecrash.errors import EXIT_BAD_INPUT, InputError
 from sidecrash.simulation import build_model
 
-from test_experiment import write_side_test
+from side_test_synthetic import write_side_test
 
 ROOT = Path(__file__).resolve().parents[1]
 CI_CONFIG = ROOT / "config" / "ci.yaml"
@@ -379,9 +379,9 @@ def test_case_08_a_test_that_cannot_be_derived_fails_the_rule_unless_allowed(tmp
     frontal = write_side_test(tmp_path / "frontal", tstcfn="VTB").parent
     out = tmp_path / "experiments.parquet"
     with pytest.raises(InputError, match=r"experiments.tests\[0\]"):
-        study.write_experiments([{"nhtsa": str(frontal)}], out)
+        crashtest.write_experiments([{"nhtsa": str(frontal)}], out)
     assert not out.exists()
-    frame = study.write_experiments([{"nhtsa": str(frontal)}], out, allow_failed=True)
+    frame = crashtest.write_experiments([{"nhtsa": str(frontal)}], out, allow_failed=True)
     assert frame["status"].tolist() == [study.STATUS_FAILED]
 
 
@@ -501,12 +501,10 @@ def test_case_13_relative_risk_curves_resolve_against_the_scenario_file(tmp_path
 
 
 def test_case_13_utf16_channel_file_is_named_as_such(tmp_path):
-    from sidecrash import nhtsa
-
     ev5 = write_side_test(tmp_path / "t")
     channel = sorted(ev5.parent.glob("v*.0*"))[0]
     channel.write_bytes(channel.read_text().encode("utf-16"))
-    test = nhtsa.read_test(ev5.parent)
+    test = crashtest.read_test(ev5.parent)
     with pytest.raises(InputError) as exc:
         test.channel(int(channel.suffix[1:]))
     assert "UTF-16" in str(exc.value) and "lines" not in str(exc.value)
@@ -776,7 +774,7 @@ def _replace_line(ev5: Path, old: str, new: str) -> None:
 
 #: Curve number of the struck car's lateral CG acceleration in the SYNTHETIC test (head 1-3,
 #: ribs 4-6, CG Y 7): without it no kinematics, so its damage is fatal (a damaged head or rib
-#: channel is skipped with a note in the metrics, by design of sidecrash.experiment).
+#: channel is skipped with a note in the metrics, by design of sidecrash.crashtest.metrics).
 KINEMATICS_CURVE = 7
 
 

@@ -17,7 +17,7 @@ from scipy.stats import norm
 from scipy.special import expit
 
 import sidecrash
-from sidecrash import literature, paths, plotting, riskfit, study
+from sidecrash import crashtest, literature, paths, plotting, riskfit, study
 from sidecrash.units import J_PER_KJ, KMH_TO_M_S
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
@@ -434,7 +434,7 @@ def _schema():
 
 @pytest.mark.parametrize("section, defaults", [
     ("study", study.DEFAULT_STUDY), ("fit", riskfit.DEFAULT_FIT), ("delta_v", riskfit.DEFAULT_DELTA_V),
-    ("experiments", study.DEFAULT_EXPERIMENTS), ("plots", plotting.DEFAULT_PLOTS), ("output", paths.DEFAULT_OUTPUT),
+    ("experiments", crashtest.DEFAULT_EXPERIMENTS), ("plots", plotting.DEFAULT_PLOTS), ("output", paths.DEFAULT_OUTPUT),
 ])
 def test_schema_defaults_are_the_library_defaults(section, defaults):
     properties = _schema()["properties"][section]["properties"]
@@ -453,7 +453,7 @@ def test_config_files_are_valid_complete_and_build(path):
         assert set(config[section]) == set(spec["properties"]), section
     grid = study.build_grid(config["study"])
     riskfit.check_config(config["fit"], config["delta_v"])
-    assert study.check_experiments(config["experiments"], cwd=ROOT) == []  # no crash tests by default
+    assert crashtest.check_experiments(config["experiments"], cwd=ROOT) == []  # no crash tests by default
     marks = literature.check_config(config["plots"]["reference_points"])
     # The bundled marks cite the paper's refs. [22] and [28] (its sect. 4).
     assert {p.reference for p in marks.points} == {22, 28}

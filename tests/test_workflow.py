@@ -31,7 +31,7 @@ import yaml
 from PIL import Image
 
 import sidecrash
-from sidecrash import animation, literature, plotting, provenance, reporting, riskfit, study
+from sidecrash import animation, crashtest, literature, plotting, provenance, reporting, riskfit, study
 
 pytestmark = pytest.mark.slow
 
@@ -226,7 +226,7 @@ def test_paper_vs_model_table(clean_run):
 def test_experiment_outputs_without_tests(clean_run):
     results = clean_run / "results" / "ci"
     experiments = pd.read_parquet(results / "experiments.parquet")
-    assert experiments.empty and set(study.EXPERIMENT_METRICS) <= set(experiments.columns)
+    assert experiments.empty and set(crashtest.EXPERIMENT_METRICS) <= set(experiments.columns)
     fit = pd.read_csv(results / "risk_coefficients_experiments.csv")
     assert len(fit) == 5 and (fit["status"] == riskfit.FIT_TOO_FEW).all() and fit["reason"].str.len().gt(0).all()
     table5 = pd.read_csv(results / "energy_balance_comparison.csv")

@@ -1,25 +1,48 @@
 """``sidecrash experiment``: side impact metrics of a crash test (or a table of published ones).
 
 PATH is an NHTSA test (EV5 folder or file, UDS-1992 file or folder) processed by
-:func:`sidecrash.experiment.metrics_from_test`, or a CSV/YAML table of already-derived metrics
-validated by :func:`sidecrash.experiment.metrics_table`.  The metrics are printed as aligned
+:func:`sidecrash.crashtest.metrics_from_test`, or a CSV/YAML table of already-derived metrics
+validated by :func:`sidecrash.crashtest.metrics_table`.  The metrics are printed as aligned
 ``name  value`` lines and, with ``--out``, written atomically (one row per test).
+
+The options of a test are the fields of :class:`sidecrash.crashtest.MetricOptions`;
+:data:`OPTION_FLAGS` says which command-line options set each field, and :func:`register`
+refuses a field without one (a test checks it too), so a new option cannot be forgotten here.
 """
 from __future__ import annotations
 
 import argparse
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from .. import experiment
+from ..crashtest import MetricOptions, metrics_from_test, metrics_table
+from ..crashtest.crush import crash3_from, profile_from_spec
+from ..crashtest.kinematics import SILL_ATTACHMENTS
+from ..crashtest.metrics import OPTION_NAMES
+from ..crashtest.table import TABLE_SUFFIXES
 from ..atomic import atomic_write_csv, atomic_write_parquet
 from ..errors import InputError
 from ..params import available_parameter_sets
 
-__all__ = ["register", "run", "format_metrics", "parse_crush_mm"]
+__all__ = ["register", "run", "format_metrics", "parse_crush_mm", "options_from_args", "OPTION_FLAGS"]
+
+#: The command-line options of every :class:`~sidecrash.crashtest.MetricOptions` field.
+OPTION_FLAGS: Mapping[str, tuple[str, ...]] = {
+    "params": ("--params",),
+    "seat": ("--seat",),
+    "side": ("--side",),
+    "crush": ("--crush-mm", "--crush-width-m", "--crush-from-test"),
+    "crash3": ("--crash3-A", "--crash3-B"),
+    "elastic_fraction": ("--elastic-fraction",),
+    "crush_centre_u_m": ("--crush-centre-u-m",),
+    "t_end_s": ("--t-end-s",),
+    "kinematics_channels": ("--kinematics-channels",),
+    "assume_es2re": ("--assume-es2re",),
+}
 
 #: Output writers by file suffix.
 OUT_WRITERS = {".csv": atomic_write_csv, ".parquet": atomic_write_parquet}
@@ -83,7 +106,7 @@ def register(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
                         + " or a YAML file (default: sedan-2001; unused with --crash3-A/B)")
     p.add_argument("--seat", default="01", metavar="CODE",
                    help="seat code of the dummy in the struck car (default: 01, driver)")
-    p.add_argument("--side", choices=sorted(experiment.SILL_ATTACHMENTS), default=None,
+    p.add_argument("--side", choices=sorted(SILL_ATTACHMENTS), default=None,
                    help="struck side: picks the sills when there is no CG accelerometer, "
                         "the rib side and the sign cross-check (default: from the channels)")
     crush = p.add_argument_group("crush profile (W_DB)")
@@ -112,11 +135,34 @@ def register(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--t-end-s", type=float, metavar="T", default=None,
                    help="end of compression [s] to use instead of the time of maximum lateral "
                         "velocity (e.g. the common-velocity instant)")
+    p.add_argument("--kinematics-channels", metavar="N,N,...", type=_curve_numbers, default=None,
+                   help="curve numbers (CURNO) of the struck car's lateral (YG) acceleration in g "
+                        "to average, instead of the automatic choice (VECG, else the sills)")
+    p.add_argument("--assume-es2re", action="store_true",
+                   help="apply the ES-2re risk curves even if the dummy is not recognised as an "
+                        "ES-2re")
     p.add_argument("--out", type=Path, metavar="FILE.csv|FILE.parquet", default=None,
                    help="also write the metrics (one row per test) to this CSV or Parquet file, "
                         "atomically")
     p.set_defaults(handler=run)
+    _check_flags(p)
     return p
+
+
+def _check_flags(parser: argparse.ArgumentParser) -> None:
+    """Every MetricOptions field has its command-line options, and they exist."""
+    flags = {flag for action in parser._actions for flag in action.option_strings}
+    missing = [name for name in OPTION_NAMES if name not in OPTION_FLAGS or not set(OPTION_FLAGS[name]) <= flags]
+    if missing or set(OPTION_FLAGS) != set(OPTION_NAMES):  # pragma: no cover - a programming error
+        raise RuntimeError(f"sidecrash experiment: options and MetricOptions fields differ: {missing or sorted(OPTION_FLAGS)}")
+
+
+def _curve_numbers(text: str) -> list[int]:
+    """``"7,8"`` -> ``[7, 8]``; argparse turns a bad value into a usage error."""
+    try:
+        return [int(part) for part in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"curve numbers separated by commas, got {text!r}") from None
 
 
 def parse_crush_mm(text: str) -> list[float]:
@@ -149,33 +195,32 @@ def format_metrics(metrics: dict[str, Any]) -> str:
                      for k, v in metrics.items())
 
 
-def _crush_and_crash3(args: argparse.Namespace):
+def options_from_args(args: argparse.Namespace) -> MetricOptions:
+    """The :class:`~sidecrash.crashtest.MetricOptions` of the command line (errors name the options).
+
+    The crush profile is built like the configuration's (:func:`sidecrash.crashtest.crush.profile_from_spec`)
+    and the rules of the options themselves (CRASH3 needs a crush profile) are those of
+    :class:`~sidecrash.crashtest.MetricOptions`; only what is particular to the command line
+    (two flags for one value) is checked here.
+    """
     if (args.crash3_a is None) != (args.crash3_b is None):
-        raise InputError("--crash3-A/--crash3-B",
-                         [args.crash3_a, args.crash3_b], "both coefficients or neither")
-    crash3 = None
-    if args.crash3_a is not None:
-        crash3 = experiment.Crash3Coefficients(args.crash3_a, args.crash3_b,
-                                               source="command line")
-    if args.crush_mm is not None and args.crush_from_test:
+        raise InputError("--crash3-A/--crash3-B", [args.crash3_a, args.crash3_b], "both coefficients or neither")
+    if args.crush_from_test and (args.crush_mm is not None or args.crush_width_m is not None):
         raise InputError("--crush-mm/--crush-from-test", args.crush_mm, "one of the two")
-    if args.crush_mm is not None:
-        if args.crush_width_m is None:
-            raise InputError("--crush-width-m", None, "the damage width [m] for --crush-mm")
-        crush = experiment.CrushProfile.from_mm(parse_crush_mm(args.crush_mm),
-                                                args.crush_width_m, args.crush_centre_u_m,
-                                                source="command line --crush-mm")
-    elif args.crush_from_test:
-        crush = "test"
-    else:
-        if args.crush_width_m is not None:
-            raise InputError("--crush-width-m", args.crush_width_m, "only with --crush-mm")
-        crush = None
-    if crash3 is not None and crush is None:
-        raise InputError("--crash3-A/--crash3-B", [args.crash3_a, args.crash3_b],
-                         "a crush profile as well (--crush-mm with --crush-width-m, or "
-                         "--crush-from-test)")
-    return crush, crash3
+    crush = "test" if args.crush_from_test else None
+    if args.crush_mm is not None or args.crush_width_m is not None:
+        depths = parse_crush_mm(args.crush_mm) if args.crush_mm is not None else None
+        crush = profile_from_spec({"crush_mm": depths, "width_m": args.crush_width_m,
+                                   "centre_u_m": args.crush_centre_u_m}, "--crush-mm/--crush-width-m",
+                                  source="command line --crush-mm")
+    crash3 = None if args.crash3_a is None else crash3_from(
+        {"A_N_per_m": args.crash3_a, "B_N_per_m2": args.crash3_b, "source": "command line"})
+    values = {name: getattr(args, name) for name in OPTION_NAMES if name not in ("crush", "crash3")}
+    try:
+        return MetricOptions(crush=crush, crash3=crash3, **values)
+    except InputError as exc:
+        field = "/".join(OPTION_FLAGS.get(exc.field, (exc.field,)))
+        raise InputError(field, exc.value, exc.allowed) from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -193,26 +238,23 @@ def run(args: argparse.Namespace) -> int:
         if writer is None:
             raise InputError("--out", str(args.out), "a file ending in "
                              + " or ".join(OUT_WRITERS))
-    if args.path.suffix.lower() in experiment.TABLE_SUFFIXES:
+    if args.path.suffix.lower() in TABLE_SUFFIXES:
         test_only = {"--crush-mm": args.crush_mm, "--crush-width-m": args.crush_width_m,
                      "--crush-from-test": args.crush_from_test or None,
                      "--elastic-fraction": args.elastic_fraction, "--crash3-A": args.crash3_a,
                      "--crash3-B": args.crash3_b, "--t-end-s": args.t_end_s,
-                     "--side": args.side}
+                     "--side": args.side, "--kinematics-channels": args.kinematics_channels,
+                     "--assume-es2re": args.assume_es2re or None}
         given = [name for name, value in test_only.items() if value is not None]
         if given:
             raise InputError(", ".join(given), str(args.path),
                              "options for a crash test only, not for a metrics table")
-        frame = experiment.metrics_table(args.path)
+        frame = metrics_table(args.path)
         blocks = [format_metrics(row) for row in frame.to_dict("records")]
         report = f"{len(frame)} row(s) of {args.path}, columns and units valid\n" + \
             "\n\n".join(blocks)
     else:
-        crush, crash3 = _crush_and_crash3(args)
-        metrics = experiment.metrics_from_test(
-            args.path, params=args.params, seat=args.seat, crush=crush, crash3=crash3,
-            elastic_fraction=args.elastic_fraction, side=args.side, t_end_s=args.t_end_s,
-            crush_centre_u_m=args.crush_centre_u_m)
+        metrics = metrics_from_test(args.path, options_from_args(args))
         frame = pd.DataFrame([metrics])
         report = format_metrics(metrics)
     if writer is not None:

@@ -1,7 +1,7 @@
 """``sidecrash fetch nhtsa N ...``: download NHTSA crash tests by number into the cache.
 
 Each test's bundle is downloaded (with progress on stderr, resuming a broken transfer),
-verified and unpacked atomically by :func:`sidecrash.fetch.fetch_test`; stdout gets one line
+verified and unpacked atomically by :func:`sidecrash.crashtest.fetch.fetch_test`; stdout gets one line
 per test: its number, format and folder.  Every test number is checked before anything is
 downloaded; the first test that cannot be fetched stops the command with one line and exit
 status 2 (the tests fetched before it stay in the cache, each complete).
@@ -11,14 +11,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .. import fetch
+from ..crashtest import fetch
 from ..errors import InputError
 
 __all__ = ["register", "run"]
 
 _DESCRIPTION = f"""\
 Download NHTSA Vehicle Crash Test Database tests by number, verify and unpack them into the
-cache: <cache>/<format>/v<5-digit test>/ (read by sidecrash.nhtsa.read_test, the experiment
+cache: <cache>/<format>/v<5-digit test>/ (read by sidecrash.crashtest.read_test, the experiment
 command and the study's experiments.tests entries {{nhtsa_test: N, format: ...}}).
 
   bundle address  <base>/compress/<ev|uds|iso>/vehdb/v<N rounded down to 10000>/
@@ -75,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     ------
     InputError
         A bad test number (before any download), a bad base address or option, or a test
-        that cannot be fetched (:class:`sidecrash.fetch.FetchError`).
+        that cannot be fetched (:class:`sidecrash.crashtest.fetch.FetchError`).
     """
     numbers = [fetch.parse_test_number(text, f"test number {k + 1}")
                for k, text in enumerate(args.tests)]

@@ -4,7 +4,7 @@ description: >
   Configuration of the sidecrash study workflow (config/config.yaml, config/ci.yaml). Every
   object rejects unknown keys; missing keys take the defaults given here, which are the same
   as sidecrash.study.DEFAULT_STUDY, sidecrash.riskfit.DEFAULT_FIT,
-  sidecrash.riskfit.DEFAULT_DELTA_V, sidecrash.study.DEFAULT_EXPERIMENTS and
+  sidecrash.riskfit.DEFAULT_DELTA_V, sidecrash.crashtest.DEFAULT_EXPERIMENTS and
   sidecrash.plotting.DEFAULT_PLOTS. Scenario overrides (study.base_scenario,
   example.scenario) are checked key by key by sidecrash.Scenario when the workflow is parsed.
 type: object
@@ -200,7 +200,7 @@ properties:
       the simulation summary's column names plus source), their own eq.-27 fit
       (results/risk_coefficients_experiments.csv), their points in Figs. 18-19 and the
       energy-balance comparison of the paper's Table 5 (results/energy_balance_comparison.csv).
-      Checked by sidecrash.study.check_experiments when the workflow is parsed.
+      Checked by sidecrash.crashtest.check_experiments when the workflow is parsed.
     type: object
     additionalProperties: false
     default: {}
@@ -209,12 +209,12 @@ properties:
         description: >
           The tests, each {nhtsa: path, options: {...}} (one NHTSA front-to-side test: a download
           folder, its .EV5 file, a UDS-1992 file or an ISO-MME folder, read by
-          sidecrash.experiment.metrics_from_test), {nhtsa_test: N, format: ev5|uds|iso,
+          sidecrash.crashtest.metrics_from_test), {nhtsa_test: N, format: ev5|uds|iso,
           options: {...}} (an NHTSA test by number, read from the cache of sidecrash fetch:
           $SIDECRASH_NHTSA_CACHE or ~/.cache/sidecrash/nhtsa, <format>/v<5-digit N>/; fetched
           when experiments.fetch is true) or {table: path} (a .csv/.yaml/.yml table of
           already-derived metrics with a required source column, read by
-          sidecrash.experiment.metrics_table; one test per row). Relative paths are resolved
+          sidecrash.crashtest.metrics_table; one test per row). Relative paths are resolved
           against the working directory. Empty: no tests.
         type: array
         default: []
@@ -243,13 +243,15 @@ properties:
               description: Table of already-derived metrics (CSV or YAML) with a source column.
             options:
               description: >
-                Keyword arguments of sidecrash.experiment.metrics_from_test for an nhtsa entry
+                Fields of sidecrash.crashtest.MetricOptions (keyword arguments of sidecrash.crashtest.metrics_from_test) for an nhtsa entry
                 (not allowed for a table).
               type: object
               additionalProperties: false
               properties:
                 params:
                   type: string
+                  minLength: 1
+                  x-allowed: a bundled parameter-set name or a YAML file
                   description: Parameter set whose struck-car zones integrate the crush profile (name or YAML file; default sedan-2001).
                 seat:
                   type: [string, integer]
@@ -268,16 +270,22 @@ properties:
                   description: CRASH3 coefficients {A_N_per_m, B_N_per_m2, G_N, source} instead of the zone characteristics.
                 elastic_fraction:
                   type: [number, "null"]
+                  minimum: 0
+                  exclusiveMaximum: 1
+                  x-allowed: a number 0 <= e < 1, or null for the parameter set's
                   description: Rebound correction of the profile method, 0 <= e < 1 (default the parameter set's).
                 crush_centre_u_m:
                   type: number
                   description: Centre of a crush "test" profile along the car, u forward [m] (default 0).
                 t_end_s:
                   type: [number, "null"]
+                  exclusiveMinimum: 0
                   description: End of compression [s] instead of the maximum-lateral-velocity proxy.
                 kinematics_channels:
                   type: [array, "null"]
-                  items: {type: integer}
+                  minItems: 1
+                  items: {type: integer, minimum: 1}
+                  x-allowed: a non-empty list of curve numbers (integers >= 1), or null
                   description: Curve numbers for the struck-car lateral acceleration instead of the automatic choice.
                 assume_es2re:
                   type: boolean
@@ -296,6 +304,7 @@ properties:
           records why the curve was not fitted.
         type: integer
         minimum: 3
+        x-allowed: an integer >= 3 (two coefficients and one degree of freedom)
         default: 5
       mass_class_tolerance_kg:
         description: >
@@ -306,7 +315,7 @@ properties:
         default: 250.0
       fetch:
         description: >
-          Allow downloading nhtsa_test entries that are not in the cache (sidecrash.fetch, from
+          Allow downloading nhtsa_test entries that are not in the cache (sidecrash.crashtest.fetch, from
           $SIDECRASH_NHTSA_BASE_URL or https://nrd-static.nhtsa.dot.gov) when the experiments
           table is derived; false: every nhtsa_test must already be in the cache, and a missing
           one stops the run with one error naming the entry.

@@ -1,6 +1,6 @@
 """NHTSA crash tests by number: download, verify and unpack the test bundles into a cache.
 
-Addresses (``../shared/reference/crash-test-data-formats.md``, sect. 1.1 [S6]).  The API's
+Addresses (reference ``CrashTestFormats`` in ``docs/references.md``, sect. 1.1 [S6]).  The API's
 ``URL.URL_EV5`` / ``URL_UDS`` / ``URL_ISO`` fields point to zips under
 ``https://nrd-static.nhtsa.dot.gov/compress/<ev|uds|iso>/vehdb/``, in two folder levels named
 after the test number rounded down to 10000 and to 100, each as ``v`` plus 5 digits::
@@ -15,7 +15,7 @@ numbers].  The base address is :data:`DEFAULT_BASE_URL`, or the environment vari
 :data:`BASE_URL_ENV`, or the ``base_url`` argument (in that order of precedence, last wins).
 
 Cache.  A test is unpacked into ``<cache>/<format>/v<5-digit test>/`` (for example
-``~/.cache/sidecrash/nhtsa/ev5/v05146/``), the folder that :func:`sidecrash.nhtsa.read_test`
+``~/.cache/sidecrash/nhtsa/ev5/v05146/``), the folder that :func:`sidecrash.crashtest.read_test`
 reads.  The cache root is the ``cache`` argument, else the environment variable
 :data:`CACHE_ENV`, else ``$XDG_CACHE_HOME/sidecrash/nhtsa`` (default ``~/.cache/...``): outside
 the repository, so that downloaded NHTSA data never end up in it.
@@ -31,7 +31,7 @@ Steps of :func:`fetch_test`, each one a clear :class:`FetchError` (an
 2. verify the zip: complete (end-of-central-directory record present), every member's CRC-32
    correct, no member outside the archive's folder, and the expected test inside (EV5:
    ``v05146.EV5``; UDS: ``*.uds`` files; ISO: ``05146.mme``), then read with
-   :func:`sidecrash.nhtsa.read_test` and its test number checked; a bad zip is deleted;
+   :func:`sidecrash.crashtest.read_test` and its test number checked; a bad zip is deleted;
 3. unpack into a temporary sibling folder and rename it into place (atomic: the test folder is
    either absent or complete).  The folder of the test's key file in the zip
    (``05146/05146.mme``: ``05146/``) becomes the test folder; files outside it are not
@@ -57,7 +57,8 @@ from pathlib import Path, PurePosixPath
 from types import MappingProxyType
 from typing import IO, Any
 
-from .errors import InputError
+from ..errors import InputError
+from .read import read_test
 
 try:  # POSIX advisory locks; elsewhere downloads are not serialised
     import fcntl
@@ -566,11 +567,9 @@ def _extract(archive: zipfile.ZipFile, target: Path, test_no: int, fmt: str) -> 
 
 def _check_test_number(folder: Path, test_no: int, fmt: str) -> None:
     """Read the unpacked test and check that it is test ``test_no``."""
-    from . import nhtsa
-
     field = f"{_field(test_no, fmt)}: unpacked bundle"
     try:
-        test = nhtsa.read_test(folder)
+        test = read_test(folder)
     except InputError as exc:
         raise FetchError(field, str(exc), f"a readable {FORMATS[fmt].description}") from None
     if test.test_no != test_no:

@@ -18,9 +18,11 @@ from pathlib import Path
 
 import pytest
 
-import nhtsa_synthetic as syn
-from sidecrash import cli, fetch, nhtsa
+from sidecrash import cli, crashtest
+from sidecrash.crashtest import fetch
 from sidecrash.errors import InputError
+
+import nhtsa_synthetic as syn
 
 #: Bounds of the loopback server.
 MAX_REQUESTS, TIMEOUT_S = 40, 10.0
@@ -199,7 +201,7 @@ def test_complete_ev5_download_is_verified_unpacked_and_cached(server, tmp_path)
     log = io.StringIO()
     folder = _fetch(base, cache, progress=fetch.Progress(stream=log, bar=False))
     assert folder == cache / "ev5" / f"v{syn.TEST_NO}"
-    test = nhtsa.read_test(folder)
+    test = crashtest.read_test(folder)
     assert (test.test_no, test.format, len(test.curve_numbers)) == (syn.TEST_NO, "EV5", 10)
     assert (folder / f"v{syn.TEST_NO}.EV5").is_file()
     # Nothing else left in the cache: no part file, no temporary folder.
@@ -218,7 +220,7 @@ def test_iso_bundle_top_folder_is_stripped_and_read_as_mme(server, tmp_path):
     folder = _fetch(base, tmp_path / "cache", fmt="iso")
     assert (folder / f"{syn.TEST_NO}.mme").is_file()
     assert (folder / "Channel" / f"{syn.TEST_NO}.chn").is_file()
-    test = nhtsa.read_test(folder)
+    test = crashtest.read_test(folder)
     assert (test.test_no, test.format) == (syn.TEST_NO, "ISO-MME")
 
 
@@ -237,16 +239,16 @@ def test_only_the_test_folder_of_the_zip_is_unpacked(server, tmp_path):
 
 
 def test_uds_bundle(server, tmp_path):
-    from test_nhtsa import UDS_TEST_NO, _uds_rib, write_synthetic_uds
+    from uds_synthetic import UDS_TEST_NO, uds_rib, write_synthetic_uds
 
     base, state = server
     work = tmp_path / "SYNTHETIC_uds"
     work.mkdir()
-    write_synthetic_uds(work / f"v{UDS_TEST_NO}_001SYNTHETIC.uds", _uds_rib(30.0))
+    write_synthetic_uds(work / f"v{UDS_TEST_NO}_001SYNTHETIC.uds", uds_rib(30.0))
     _serve(state, syn.zip_folder(work), UDS_TEST_NO, "uds")
     folder = _fetch(base, tmp_path / "cache", UDS_TEST_NO, "uds")
     assert folder.name == f"v{UDS_TEST_NO}"
-    assert nhtsa.read_test(folder).format == "UDS-1992"
+    assert crashtest.read_test(folder).format == "UDS-1992"
 
 
 def test_broken_download_resumes_on_the_next_call(server, tmp_path):
@@ -265,7 +267,7 @@ def test_broken_download_resumes_on_the_next_call(server, tmp_path):
     assert 0 < kept <= half
     assert not (cache / "ev5" / f"v{syn.TEST_NO}").exists()  # no partial test folder
     folder = _fetch(base, cache, retries=0)
-    assert nhtsa.read_test(folder).test_no == syn.TEST_NO
+    assert crashtest.read_test(folder).test_no == syn.TEST_NO
     assert state.requests[-1][1] == f"bytes={kept}-"  # resumed with a Range request
     assert state.bytes_sent < len(data) + half  # the first half was not sent again
     assert not part.exists()
@@ -294,7 +296,7 @@ def test_server_without_range_support_restarts_from_zero(server, tmp_path):
     with pytest.raises(fetch.FetchError):
         _fetch(base, cache, retries=0)
     folder = _fetch(base, cache, retries=0)  # answered 200: part file rewritten from byte 0
-    assert nhtsa.read_test(folder).test_no == syn.TEST_NO
+    assert crashtest.read_test(folder).test_no == syn.TEST_NO
 
 
 def test_complete_part_file_is_used_on_range_not_satisfiable(server, tmp_path):

@@ -1,11 +1,12 @@
 """Reader for ISO-MME crash tests (ISO TS 13499), as NHTSA ships them in its ``ISO`` bundles.
 
-The result is the same :class:`sidecrash.nhtsa.CrashTest` that the EV5 and UDS-1992 readers
+The result is the same :class:`sidecrash.CrashTest` that the EV5 and UDS-1992 readers
 return: the NHTSA tables and channel model, so every side-impact helper
-(:func:`~sidecrash.nhtsa.head_resultant_g`, :func:`~sidecrash.nhtsa.rib_deflection_mm`,
-:func:`sidecrash.experiment.metrics_from_test`) works on it unchanged.
+(:func:`~sidecrash.crashtest.channels.head_resultant_g`,
+:func:`~sidecrash.crashtest.channels.rib_deflection_mm`,
+:func:`sidecrash.crashtest.metrics.metrics_from_test`) works on it unchanged.
 
-Layout (``../shared/reference/crash-test-data-formats.md`` sect. 3.2, [S7] pyisomme
+Layout (reference ``CrashTestFormats`` sect. 3.2, [S7] pyisomme (key ``pyisomme``)
 ``parsing.py``, ``isomme.py`` and ``tests/test.py``; NHTSA zips unpack as ``<test>/<test>.mme``,
 ``<test>/Channel/<test>.chn``, ``<test>/Channel/<test>.001`` ...):
 
@@ -47,7 +48,7 @@ instrumentation fields as follows (:func:`nhtsa_fields`):
   listed without a file -> ``NO``.
 * NFP = round(t0 / dt), NLP = NFP + n - 1, DELT = dt [us]: the time base must be a whole
   number of sampling intervals from t = 0 (as in EV5), within
-  :data:`sidecrash.nhtsa.TIME_MATCH_FRACTION_OF_DELT` of one interval.
+  :data:`sidecrash.TIME_MATCH_FRACTION_OF_DELT` of one interval.
 
 Only implicit time channels are read (``Reference channel : implicit``, or no reference
 channel with a first-sample time and interval); an explicit reference channel is refused with
@@ -66,9 +67,10 @@ from typing import Any
 
 import numpy as np
 
-from . import nhtsa
-from .units import G_ACCEL_m_s2
-from .errors import InputError
+from ..errors import InputError
+from ..units import G_ACCEL_m_s2
+from .model import (INSTRUMENTATION_FIELDS, OCCUPANT_FIELDS, S_PER_US, TABLE_BY_SECTION, TEST_FIELDS,
+                    TIME_MATCH_FRACTION_OF_DELT, VEHICLE_FIELDS, CrashTest, frame)
 
 __all__ = [
     "FORMAT",
@@ -99,7 +101,6 @@ _CHANNEL_NAME_RE = re.compile(r"^name of channel\s+(\d+)$", re.IGNORECASE)
 _MME_SUFFIX, _CHN_SUFFIX, _CHANNEL_FOLDER = ".mme", ".chn", "channel"
 
 #: Seconds per microsecond [s/us].
-S_PER_US = nhtsa.S_PER_US
 
 #: Metres per second to kilometres per hour [km/h per m/s].
 KMH_PER_M_S = 3.6
@@ -155,7 +156,7 @@ ATTACHMENTS = MappingProxyType({
 #: Dummy types of fine location 3 (ISO TS 13499 code list, via pyisomme channel_codes.xml):
 #: a channel with one of them is a dummy channel (local axes); its seat gets an OCCUPANT row
 #: with OCCTYP = the code (``ER`` and ``E2`` are recognised as ES-2re by
-#: :func:`sidecrash.nhtsa.is_es2re`).
+#: :func:`sidecrash.crashtest.model.is_es2re`).
 DUMMY_TYPES = MappingProxyType({
     "E1": "EuroSID-1", "E2": "ES-2", "ER": "ES-2re (ES-2 with rib extension)",
     "BS": "BioSID", "S2": "SID-IIs", "SH": "SID-H3", "SI": "US SID", "WS": "WorldSID 50th",
@@ -380,7 +381,7 @@ def _test_number(mme: Path, header: _Header) -> int:
 
 
 def _test_row(header: _Header, n_channels: int) -> dict[str, Any]:
-    row: dict[str, Any] = {name: "" for name in nhtsa.TEST_FIELDS}
+    row: dict[str, Any] = {name: "" for name in TEST_FIELDS}
     kind = header.get("Type of the test") or ""
     row.update(VERNO=header.get("Data format edition number") or "",
                TITLE=header.get("Title") or "", TSTDAT=header.get("Date of the test") or "",
@@ -406,7 +407,7 @@ def _objects(header: _Header) -> tuple[list[dict], list[dict]]:
         if found:
             numbers.add(int(found.group(1)))
     vehicles, barriers = [], []
-    real = nhtsa._TABLE_BY_SECTION["VEHICLE"].real
+    real = TABLE_BY_SECTION["VEHICLE"].real
     for number in sorted(numbers):
         name = header.get(f"Name of test object {number}") or ""
         mass = header.number(f"Mass test object {number}")
@@ -415,7 +416,7 @@ def _objects(header: _Header) -> tuple[list[dict], list[dict]]:
                              "BARDIA": math.nan, "BARCOM": name})
             continue
         speed = header.number(f"Velocity test object {number}")
-        row: dict[str, Any] = {field: "" for field in nhtsa.VEHICLE_FIELDS}
+        row: dict[str, Any] = {field: "" for field in VEHICLE_FIELDS}
         row.update({field: math.nan for field in real})
         row.update(VEHNO=number, YEAR=None, VEHTWT=_or_nan(mass),
                    CURBWT=_or_nan(header.number(f"Mass curb object {number}")),
@@ -432,10 +433,10 @@ def _occupants(rows: list[dict], codes: Mapping[int, Code]) -> list[dict]:
         code = codes[row["CURNO"]]
         if code.fine_3 in DUMMY_TYPES and row["SENLOC"] != "NA":
             seen.setdefault((row["VEHNO"], row["SENLOC"]), code.fine_3)
-    real = nhtsa._TABLE_BY_SECTION["OCCUPANT"].real
+    real = TABLE_BY_SECTION["OCCUPANT"].real
     occupants = []
     for (vehicle, seat), dummy in sorted(seen.items()):
-        row: dict[str, Any] = {field: "" for field in nhtsa.OCCUPANT_FIELDS}
+        row: dict[str, Any] = {field: "" for field in OCCUPANT_FIELDS}
         row.update({field: math.nan for field in real})
         row.update(VEHNO=vehicle, OCCLOC=seat, OCCTYP=dummy, DUMDSC=DUMMY_TYPES[dummy])
         occupants.append(row)
@@ -484,7 +485,7 @@ def _channel_header(path: Path, code: Code, where_chn: str) -> tuple[_Header, in
 
 def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
                     first_data: int, path: Path | None) -> tuple[dict[str, Any], float]:
-    row: dict[str, Any] = {field: "" for field in nhtsa.INSTRUMENTATION_FIELDS}
+    row: dict[str, Any] = {field: "" for field in INSTRUMENTATION_FIELDS}
     row.update(nhtsa_fields(code))
     row.update(CURNO=number, XUNITS="SEC", PREFIL=math.nan, INSRAT=math.nan, CHLMAX=math.nan,
                INIVEL=math.nan, INSCOM=name, ISO_CODE=code.text, ISO_UNIT="")
@@ -504,7 +505,7 @@ def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
         raise InputError(f"{path}:{header.line('Sampling interval')}: Sampling interval",
                          dt_s, "a sampling interval > 0 [s]")
     nfp = round(t0_s / dt_s)
-    if abs(t0_s - nfp * dt_s) > nhtsa.TIME_MATCH_FRACTION_OF_DELT * dt_s:
+    if abs(t0_s - nfp * dt_s) > TIME_MATCH_FRACTION_OF_DELT * dt_s:
         raise InputError(f"{path}:{header.line('Time of first sample')}: Time of first sample",
                          t0_s, f"a whole number of sampling intervals ({dt_s:g} s) from t = 0")
     n_samples = header.number("Number of samples", integer=True)
@@ -559,7 +560,7 @@ def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray
 # ---------------------------------------------------------------------------------------------
 
 
-def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
+def read_mme(path: str | os.PathLike) -> CrashTest:
     """Read one ISO-MME test into the NHTSA test model.
 
     Parameters
@@ -569,7 +570,7 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
 
     Returns
     -------
-    sidecrash.nhtsa.CrashTest
+    sidecrash.CrashTest
         ``format`` ``"ISO-MME"``; tables with the NHTSA columns (instrumentation also with
         ``ISO_CODE`` and ``ISO_UNIT``); ``comments`` holds the ``.mme`` lines.  Channels are
         read on demand; their values are scaled to the NHTSA units (:data:`UNITS`).
@@ -633,18 +634,18 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
             signal_files[number] = path_n
             infos[number] = _ChannelFile(path_n, first_data, scale)
     vehicles, barriers = _objects(header)
-    instrumentation = nhtsa._frame(nhtsa._TABLE_BY_SECTION["INSTRUMENTATION"],
+    instrumentation = frame(TABLE_BY_SECTION["INSTRUMENTATION"],
                                    sorted(rows, key=lambda r: r["CURNO"]))
     by_curve = {r["CURNO"]: r for r in rows}
     for extra in ("ISO_CODE", "ISO_UNIT"):
         instrumentation[extra] = [by_curve[int(c)][extra] for c in instrumentation["CURNO"]]
     tables = {
-        "test": nhtsa._frame(nhtsa._TABLE_BY_SECTION["TEST"], [_test_row(header, len(rows))]),
-        "vehicles": nhtsa._frame(nhtsa._TABLE_BY_SECTION["VEHICLE"], vehicles),
-        "barrier": nhtsa._frame(nhtsa._TABLE_BY_SECTION["BARRIER"], barriers),
-        "occupants": nhtsa._frame(nhtsa._TABLE_BY_SECTION["OCCUPANT"],
+        "test": frame(TABLE_BY_SECTION["TEST"], [_test_row(header, len(rows))]),
+        "vehicles": frame(TABLE_BY_SECTION["VEHICLE"], vehicles),
+        "barrier": frame(TABLE_BY_SECTION["BARRIER"], barriers),
+        "occupants": frame(TABLE_BY_SECTION["OCCUPANT"],
                                   _occupants(rows, codes)),
-        "restraints": nhtsa._frame(nhtsa._TABLE_BY_SECTION["RESTRAINT"], []),
+        "restraints": frame(TABLE_BY_SECTION["RESTRAINT"], []),
         "instrumentation": instrumentation,
     }
 
@@ -653,6 +654,6 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
 
     comments = tuple(f"{name} : {value if value is not None else NOVALUE}"
                      for name, value, _ in entries)
-    return nhtsa.CrashTest(test_no=test_no, source=str(mme), fmt=FORMAT, tables=tables,
+    return CrashTest(test_no=test_no, source=str(mme), fmt=FORMAT, tables=tables,
                            signal_files=signal_files, expected_files=expected, reader=reader,
                            comments=comments)

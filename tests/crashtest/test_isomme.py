@@ -14,10 +14,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import nhtsa_synthetic as syn
-from sidecrash import experiment, isomme, nhtsa
-from sidecrash.units import G_ACCEL_m_s2
+from sidecrash import crashtest
+from sidecrash.crashtest import isomme, metrics, model
 from sidecrash.errors import InputError
+from sidecrash.units import G_ACCEL_m_s2
+
+import nhtsa_synthetic as syn
 
 #: Instrumentation fields both layouts must agree on.
 SHARED_FIELDS = ("VEHNO", "CURNO", "SENTYP", "SENLOC", "SENATT", "AXIS", "YUNITS", "NFP", "NLP",
@@ -29,7 +31,7 @@ def both(tmp_path):
     """The same SYNTHETIC test read from its EV5 and its ISO-MME folder."""
     syn.write_ev5(tmp_path / "SYNTHETIC_ev5")
     syn.write_mme(tmp_path / "SYNTHETIC_iso")
-    return nhtsa.read_test(tmp_path / "SYNTHETIC_ev5"), nhtsa.read_test(tmp_path / "SYNTHETIC_iso")
+    return crashtest.read_test(tmp_path / "SYNTHETIC_ev5"), crashtest.read_test(tmp_path / "SYNTHETIC_iso")
 
 
 def test_same_channels_as_the_ev5_reader(both):
@@ -56,13 +58,13 @@ def test_same_test_vehicles_and_occupant(both):
     np.testing.assert_allclose(iso.vehicles[columns].to_numpy(float),
                                ev5.vehicles[columns].to_numpy(float))
     assert iso.occupant_type("01") == ev5.occupant_type("01") == "ER"
-    assert nhtsa.is_es2re(iso.occupant_type("01"))
+    assert model.is_es2re(iso.occupant_type("01"))
     assert any(line.startswith("Title : SYNTHETIC") for line in iso.comments)
 
 
 def test_same_side_impact_metrics(both):
     ev5, iso = both
-    a, b = experiment.metrics_from_test(ev5), experiment.metrics_from_test(iso)
+    a, b = metrics.metrics_from_test(ev5), metrics.metrics_from_test(iso)
     for key in ("delta_v_B_kmh", "t_END_s", "HIC36", "rib_deflection_mm", "P_joint_AIS3",
                 "struck_mass_kg"):
         assert b[key] == pytest.approx(a[key], rel=1e-12), key
@@ -71,9 +73,9 @@ def test_same_side_impact_metrics(both):
 
 def test_mme_file_path_and_folder_give_the_same_test(tmp_path):
     mme = syn.write_mme(tmp_path / "SYNTHETIC_iso")
-    by_file, by_folder = isomme.read_mme(mme), nhtsa.read_test(mme.parent)
+    by_file, by_folder = isomme.read_mme(mme), crashtest.read_test(mme.parent)
     assert by_file.source == by_folder.source == str(mme)
-    assert nhtsa.read_test(mme).format == isomme.FORMAT
+    assert crashtest.read_test(mme).format == isomme.FORMAT
 
 
 def test_si_units_are_converted_to_the_nhtsa_units(tmp_path):
@@ -82,7 +84,7 @@ def test_si_units_are_converted_to_the_nhtsa_units(tmp_path):
     syn.write_mme(folder, unit_overrides={1: "m/s**2", 4: "m"},
                   scale={1: G_ACCEL_m_s2, 4: 1.0e-3})
     syn.write_ev5(tmp_path / "SYNTHETIC_ev5")
-    iso, ev5 = nhtsa.read_test(folder), nhtsa.read_test(tmp_path / "SYNTHETIC_ev5")
+    iso, ev5 = crashtest.read_test(folder), crashtest.read_test(tmp_path / "SYNTHETIC_ev5")
     for number, units in ((1, "G'S"), (4, "MM")):
         chan = iso.channel(number)
         assert chan.units == units
@@ -141,7 +143,7 @@ def mme(tmp_path) -> Path:
 
 def test_missing_channel_file_is_listed_as_missing(mme):
     _channel_file(mme.parent, 5).unlink()
-    test = nhtsa.read_test(mme)
+    test = crashtest.read_test(mme)
     assert test.missing_channels() == [5]
     assert test.row(5)["DASTAT"] == "NO"
     assert "NO" in _error(lambda: test.channel(5))
@@ -151,13 +153,13 @@ def test_filtered_channel_is_not_primary(mme):
     # Curve 1 relabelled CFC 1000 (filter class A): computed, so an unfiltered one is preferred.
     _replace(mme.parent / "Channel" / f"{syn.TEST_NO}.chn", "21HEAD0000ERACX0", "21HEAD0000ERACXA")
     _replace(_channel_file(mme.parent, 1), "21HEAD0000ERACX0", "21HEAD0000ERACXA")
-    row = nhtsa.read_test(mme).row(1)
+    row = crashtest.read_test(mme).row(1)
     assert (row["DASTAT"], row["CHSTAT"]) == ("CM", "")
 
 
 def test_channel_code_differs_from_the_list(mme):
     _replace(_channel_file(mme.parent, 2), "21HEAD0000ERACY0", "21HEAD0000ERACZ0")
-    message = _error(lambda: nhtsa.read_test(mme))
+    message = _error(lambda: crashtest.read_test(mme))
     assert f"{syn.TEST_NO}.002:" in message and "Channel code" in message
 
 
@@ -165,7 +167,7 @@ def test_truncated_channel_file(mme):
     path = _channel_file(mme.parent, 3)
     lines = path.read_text().splitlines()
     path.write_text("\n".join(lines[:-10]) + "\n")
-    test = nhtsa.read_test(mme)
+    test = crashtest.read_test(mme)
     message = _error(lambda: test.channel(3))
     assert "values" in message and f"{syn.NLP - syn.NFP + 1} values" in message
 
@@ -175,30 +177,30 @@ def test_novalue_sample(mme):
     lines = path.read_text().splitlines()
     lines[-5] = "NOVALUE"
     path.write_text("\n".join(lines) + "\n")
-    message = _error(lambda: nhtsa.read_test(mme).channel(4))
+    message = _error(lambda: crashtest.read_test(mme).channel(4))
     assert f"{syn.TEST_NO}.004:{len(lines) - 4}: value" in message and "NOVALUE" in message
 
 
 def test_explicit_time_channel_is_refused(mme):
     _replace(_channel_file(mme.parent, 1), "implicit", "explicit")
-    assert "explicit time channels are not read" in _error(lambda: nhtsa.read_test(mme))
+    assert "explicit time channels are not read" in _error(lambda: crashtest.read_test(mme))
 
 
 def test_time_base_off_the_sampling_grid(mme):
     _replace(_channel_file(mme.parent, 1), "-0.010000", "-0.010040")
-    assert "whole number of sampling intervals" in _error(lambda: nhtsa.read_test(mme))
+    assert "whole number of sampling intervals" in _error(lambda: crashtest.read_test(mme))
 
 
 def test_channel_count_mismatch(mme):
     chn = mme.parent / "Channel" / f"{syn.TEST_NO}.chn"
     _replace(chn, "Number of channels          :10", "Number of channels          :11")
-    message = _error(lambda: nhtsa.read_test(mme))
+    message = _error(lambda: crashtest.read_test(mme))
     assert f"{syn.TEST_NO}.chn:2: Number of channels" in message
 
 
 def test_bad_code_in_the_channel_list(mme):
     _replace(mme.parent / "Channel" / f"{syn.TEST_NO}.chn", "21HEAD0000ERACX0", "21HEAD")
-    assert "ISO TS 13499 channel code" in _error(lambda: nhtsa.read_test(mme))
+    assert "ISO TS 13499 channel code" in _error(lambda: crashtest.read_test(mme))
 
 
 def test_missing_channel_folder(mme):
@@ -206,18 +208,18 @@ def test_missing_channel_folder(mme):
     for path in channel.iterdir():
         path.unlink()
     channel.rmdir()
-    assert "Channel folder" in _error(lambda: nhtsa.read_test(mme))
+    assert "Channel folder" in _error(lambda: crashtest.read_test(mme))
 
 
 def test_malformed_header_line(mme):
     _replace(mme, "Title", "Title without a colon\nTitle")
-    assert f"{mme}:6: got 'Title without a colon'" in _error(lambda: nhtsa.read_test(mme))
+    assert f"{mme}:6: got 'Title without a colon'" in _error(lambda: crashtest.read_test(mme))
 
 
 def test_header_longer_than_one_read_block(both, tmp_path, monkeypatch):
     monkeypatch.setattr(isomme, "_HEAD_BYTES", 64)  # headers span many blocks
     ev5, _ = both
-    iso = nhtsa.read_test(tmp_path / "SYNTHETIC_iso")
+    iso = crashtest.read_test(tmp_path / "SYNTHETIC_iso")
     assert iso.row(7)["INSCOM"] == ev5.row(7)["INSCOM"] == "STRUCK CG Y"
     np.testing.assert_array_equal(iso.channel(7).values, ev5.channel(7).values)
 

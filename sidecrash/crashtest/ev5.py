@@ -1,0 +1,296 @@
+"""Reader of NHTSA "EV5 ASCII X-Y" downloads (reference ``CrashTestFormats`` sect. 1).
+
+A folder holds ``v<test>.EV5`` (metadata: ``|``-separated records in sections
+``----- TEST -----`` ... ``----- END -----``) and one signal file ``v<test>.<NNN>`` per curve
+(NNN = curve number zero-padded to 3 digits), two TAB-separated columns ``time [s]``,
+``value [YUNITS]``, no header, ``NLP - NFP + 1`` lines, sample k at ``k * DELT`` with DELT in
+microseconds.  Curves listed in the EV5 file may have no signal file (e.g. status ``NO``); they
+are reported by :meth:`~sidecrash.crashtest.model.CrashTest.missing_channels`.
+
+Parse and read are split: :func:`parse_ev5` turns the metadata file into the test number, the
+comments and the tables; :func:`read_ev5` adds the signal files and returns the
+:class:`~sidecrash.crashtest.model.CrashTest`, whose channels :func:`read_signal` reads on
+demand.  Every error names the file, the line and the field.
+"""
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..errors import InputError
+from .model import (S_PER_US, TABLES, TIME_MATCH_FRACTION_OF_DELT, CrashTest, Table, frame)
+
+__all__ = ["parse_ev5", "read_ev5", "read_signal", "read_ascii", "REQUIRED_SECTIONS", "OPTIONAL_SECTIONS",
+           "EV5_SUFFIX", "EV5_DELIMITER", "SIGNAL_DELIMITER", "SIGNAL_COLUMNS"]
+
+#: Suffix of the metadata file (any case).
+EV5_SUFFIX = ".ev5"
+
+#: Section markers that must be present in an EV5 file (END detects a truncated file).
+REQUIRED_SECTIONS = ("TEST", "VEHICLE", "OCCUPANT", "INSTRUMENTATION", "END")
+
+#: Section markers that may be absent (an absent table is empty).
+OPTIONAL_SECTIONS = ("EV5", "BARRIER", "RESTRAINT")
+
+_SECTION_RE = re.compile(r"^-{3,}\s*([A-Z0-9 _]+?)\s*-{3,}$")
+_TEST_NO_RE = re.compile(r"Test\s+Number\s*:\s*(\d+)", re.IGNORECASE)
+_EV5_NAME_RE = re.compile(r"^v0*(\d+)\.ev5$", re.IGNORECASE)
+
+#: EV5 field delimiter.
+EV5_DELIMITER = "|"
+
+#: Signal-file column delimiter.
+SIGNAL_DELIMITER = "\t"
+
+#: Columns of a signal file: time [s], value [YUNITS].
+SIGNAL_COLUMNS = ("time", "value")
+
+#: Characters of an offending line echoed in an error message.
+_ECHO_CHARS = 60
+
+#: Delimiters reported as "wrong delimiter" when a line does not split as expected.
+_OTHER_DELIMITERS = (",", ";", "\t", "|", " ")
+
+
+def _where(path: Path, line_no: int | None, what: str) -> str:
+    """``file:line: what`` for error messages."""
+    return f"{path}:{line_no}: {what}" if line_no is not None else f"{path}: {what}"
+
+
+def _split_record(path: Path, line_no: int, line: str, table: Table) -> list[str]:
+    """Split one EV5 record into exactly ``len(table.fields)`` stripped fields."""
+    parts = line.split(EV5_DELIMITER)
+    n_fields = len(table.fields)
+    if len(parts) == n_fields + 1 and parts[-1].strip() == "":
+        parts = parts[:-1]  # trailing delimiter
+    if len(parts) != n_fields:
+        allowed = f"{n_fields} fields separated by '{EV5_DELIMITER}'"
+        if EV5_DELIMITER not in line:
+            used = [d for d in _OTHER_DELIMITERS if d != EV5_DELIMITER and d in line]
+            if used:
+                allowed += f" (this line has no '{EV5_DELIMITER}' but contains {used[0]!r}:" \
+                           " wrong delimiter)"
+        raise InputError(_where(path, line_no, f"{table.section} record"),
+                         f"{len(parts)} field(s): {line[:_ECHO_CHARS]!r}", allowed)
+    return [p.strip() for p in parts]
+
+
+def _parse_float(text: str) -> float | None:
+    """``float(text)`` (possibly infinite or NaN), None for a text that is not a number."""
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def _convert(path: Path, line_no: int, table: Table, name: str, text: str):
+    """Convert one field of one record according to the table's field types."""
+    integer = name in table.required_int or name in table.optional_int
+    if not integer and name not in table.real:
+        return text
+    number = _parse_float(text)
+    finite = number is not None and math.isfinite(number)
+    if text == "":
+        if name not in table.required_int:
+            return pd.NA if integer else math.nan
+        allowed = "an integer (required)"
+    elif integer:
+        if finite and number == int(number):
+            return int(number)
+        allowed = "an integer"
+    elif finite:
+        return number
+    else:
+        allowed = "a number or empty" if number is None else "a finite number or empty"
+    raise InputError(_where(path, line_no, f"{table.section}.{name}"), text, allowed)
+
+
+
+#: Byte-order marks of UTF-16 and UTF-32 text (an EV5 download is 8-bit ASCII text).
+_WIDE_TEXT_BOMS = (b"\xff\xfe", b"\xfe\xff", b"\x00\x00\xfe\xff")
+
+
+def read_ascii(path: Path, allowed: str) -> str:
+    """The text of an EV5 or signal file (8-bit text, decoded as Latin-1).
+
+    A file with NUL bytes is not such text: UTF-16 or UTF-32 (e.g. re-saved by an editor) or
+    binary; it is refused here, by name, instead of being split into meaningless lines.
+    """
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise InputError(str(path), type(exc).__name__, allowed) from None
+    nul = raw.find(b"\x00")
+    if nul >= 0:
+        kind = "UTF-16/UTF-32 text" if raw.startswith(_WIDE_TEXT_BOMS) or raw[1:2] == b"\x00" else "binary data"
+        raise InputError(str(path), f"{kind} (NUL byte at offset {nul})",
+                         f"{allowed}: 8-bit ASCII text as NHTSA distributes it (re-save it as ASCII)")
+    return raw.decode("latin-1")
+
+
+def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict[int, int]]:
+    """Parse an EV5 file: test number, comments, tables and the EV5 line of each curve."""
+    text = read_ascii(path, "a readable EV5 file")
+    comments: list[str] = []
+    records: dict[str, list[tuple[int, str]]] = {}
+    marker_line: dict[str, int] = {}
+    current: str | None = None
+    for line_no, raw in enumerate(text.splitlines(), start=1):
+        line = raw.rstrip("\r")
+        stripped = line.strip()
+        marker = _SECTION_RE.match(stripped)
+        if marker:
+            name = marker.group(1).strip()
+            if name in marker_line:
+                raise InputError(_where(path, line_no, "section marker"), stripped,
+                                 f"each section once (first at line {marker_line[name]})")
+            marker_line[name] = line_no
+            records[name] = []
+            current = name
+            continue
+        if not stripped:
+            continue
+        if stripped.startswith("#"):
+            comments.append(stripped)
+            continue
+        if current is None:
+            raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
+                             "'#' comments or a section marker such as '----- TEST -----' "
+                             "before the first record")
+        if current == "END":
+            raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
+                             "nothing after '----- END -----'")
+        records[current].append((line_no, line))
+    missing = [name for name in REQUIRED_SECTIONS if name not in marker_line]
+    if missing:
+        raise InputError(f"{path}: section", f"----- {missing[0]} -----",
+                         "an EV5 file with all of the sections "
+                         + ", ".join(REQUIRED_SECTIONS) + f" (missing: {', '.join(missing)})")
+
+    tables: dict[str, pd.DataFrame] = {}
+    curve_line: dict[int, int] = {}
+    for table in TABLES:
+        rows = []
+        for line_no, line in records.get(table.section, []):
+            parts = _split_record(path, line_no, line, table)
+            rows.append({name: _convert(path, line_no, table, name, value)
+                         for name, value in zip(table.fields, parts)})
+            if table.section == "INSTRUMENTATION":
+                _check_instrumentation_row(path, line_no, rows[-1], curve_line)
+        if table.single and len(rows) != 1:
+            where = marker_line.get(table.section)
+            raise InputError(_where(path, where, f"{table.section} section"),
+                             f"{len(rows)} records", "exactly one record")
+        tables[table.attribute] = frame(table, rows)
+
+    test_no = None
+    for comment in comments:
+        found = _TEST_NO_RE.search(comment)
+        if found:
+            test_no = int(found.group(1))
+            break
+    if test_no is None:
+        by_name = _EV5_NAME_RE.match(path.name)
+        if not by_name:
+            raise InputError(f"{path}: test number", None,
+                             "a '# ... Test Number: N' comment or a file name v<N>.EV5")
+        test_no = int(by_name.group(1))
+    return test_no, comments, tables, curve_line
+
+
+def _check_instrumentation_row(path: Path, line_no: int, row: dict,
+                               curve_line: dict[int, int]) -> None:
+    """Per-curve checks of an INSTRUMENTATION record (at load time, naming the line)."""
+    number = row["CURNO"]
+    if number in curve_line:
+        raise InputError(_where(path, line_no, "INSTRUMENTATION.CURNO"), number,
+                         f"a curve number not used before (line {curve_line[number]})")
+    curve_line[number] = line_no
+    if row["NLP"] < row["NFP"]:
+        raise InputError(_where(path, line_no, "INSTRUMENTATION.NLP"), row["NLP"],
+                         f">= NFP ({row['NFP']})")
+    if not (row["DELT"] > 0.0):
+        raise InputError(_where(path, line_no, "INSTRUMENTATION.DELT"), row["DELT"],
+                         "a sample interval > 0 [us]")
+    row["DASTAT"] = row["DASTAT"].upper()
+
+
+def _signal_name(ev5_path: Path, curve_no: int) -> str:
+    """File name of a curve's signal file: ``<EV5 stem>.<curve zero-padded to 3 digits>``."""
+    return f"{ev5_path.stem}.{curve_no:03d}"
+
+
+def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """Read and check one two-column signal file against its INSTRUMENTATION row."""
+    nfp, nlp, delt_us = int(row["NFP"]), int(row["NLP"]), float(row["DELT"])
+    n_expected = nlp - nfp + 1
+    text = read_ascii(path, "a readable signal file")
+    lines = text.split("\n")
+    while lines and lines[-1].strip() == "":
+        lines.pop()
+    provenance = (f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
+                  f"(INSTRUMENTATION row of curve {row['CURNO']})")
+    if len(lines) < n_expected:
+        raise InputError(_where(path, len(lines) + 1, "line count"),
+                         f"end of file after {len(lines)} lines", provenance)
+    if len(lines) > n_expected:
+        raise InputError(_where(path, n_expected + 1, "line count"),
+                         f"{len(lines)} lines", provenance)
+    t_file = np.empty(n_expected)
+    values = np.empty(n_expected)
+    for index, raw in enumerate(lines):
+        line_no = index + 1
+        line = raw.rstrip("\r")
+        parts = line.split(SIGNAL_DELIMITER)
+        if len(parts) != len(SIGNAL_COLUMNS):
+            allowed = f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)"
+            if SIGNAL_DELIMITER not in line:
+                used = [d for d in _OTHER_DELIMITERS
+                        if d != SIGNAL_DELIMITER and d in line.strip()]
+                if used:
+                    allowed += f"; this line has no TAB but {used[0]!r}: wrong delimiter"
+            raise InputError(_where(path, line_no, "columns"),
+                             f"{len(parts)} column(s): {line[:_ECHO_CHARS]!r}", allowed)
+        for column, text_value, target in zip(SIGNAL_COLUMNS, parts, (t_file, values)):
+            number = _parse_float(text_value)
+            if number is None or not math.isfinite(number):
+                raise InputError(_where(path, line_no, column), text_value,
+                                 "a number" if number is None else "a finite number")
+            target[index] = number
+    t_s = np.arange(nfp, nlp + 1) * (delt_us * S_PER_US)
+    tolerance = TIME_MATCH_FRACTION_OF_DELT * delt_us * S_PER_US
+    off = np.flatnonzero(np.abs(t_file - t_s) > tolerance)
+    if off.size:
+        k = int(off[0])
+        raise InputError(_where(path, k + 1, "time"), float(t_file[k]),
+                         f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us")
+    return t_s, values
+
+
+def read_ev5(ev5_path: Path) -> CrashTest:
+    """Read the EV5 metadata file ``ev5_path`` and find its signal files (read on demand)."""
+    test_no, comments, tables, _ = parse_ev5(ev5_path)
+    folder = ev5_path.parent
+    by_lower = {p.name.lower(): p for p in folder.iterdir() if p.is_file()}
+    signal_files: dict[int, Path] = {}
+    expected: dict[int, str] = {}
+    for number in tables["instrumentation"]["CURNO"]:
+        name = _signal_name(ev5_path, int(number))
+        expected[int(number)] = str(folder / name)
+        found = by_lower.get(name.lower())
+        if found is not None:
+            signal_files[int(number)] = found
+
+    def reader(row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+        return read_signal(signal_files[int(row["CURNO"])], row)
+
+    return CrashTest(test_no=test_no, source=str(ev5_path), fmt="EV5", tables=tables,
+                     signal_files=signal_files, expected_files=expected, reader=reader,
+                     comments=comments)
+

@@ -1,0 +1,252 @@
+"""Tables of already-derived side impact metrics (CSV or YAML), e.g. published test results.
+
+Columns are those of :func:`sidecrash.crashtest.metrics.metrics_from_test` (the simulation
+summary's names, units in the names): :data:`~sidecrash.crashtest.metrics.METRIC_COLUMNS`
+(numbers, with their ranges), :data:`~sidecrash.crashtest.metrics.TEXT_COLUMNS`,
+``P_<region>_AIS<n>`` (probabilities as fractions) and ``W_DB_<zone>_kJ``.  ``source`` is
+required in every row (the provenance of the published numbers).
+
+Parse and read are split: the file is parsed into rows that remember the line of every cell
+(:func:`parse_csv` with the standard library's CSV reader, which keeps the line numbers and a
+``#`` inside a quoted text such as a source "report #5"; YAML through :mod:`sidecrash.yamlio`),
+then every cell is checked against its column (:func:`metrics_table`).
+"""
+from __future__ import annotations
+
+import csv
+import math
+import os
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..errors import InputError
+from ..yamlio import read_yaml_document
+from .metrics import METRIC_COLUMNS, TEXT_COLUMNS
+
+__all__ = ["metrics_table", "parse_csv", "parse_yaml", "TABLE_SUFFIXES"]
+
+#: File suffixes read by :func:`metrics_table`.
+TABLE_SUFFIXES = MappingProxyType({".csv": "csv", ".yaml": "yaml", ".yml": "yaml"})
+
+#: Comment marker of CSV metrics tables (lines starting with it are skipped).
+CSV_COMMENT = "#"
+
+NAN = float("nan")
+
+#: Pattern of per-zone deformation works (simulation name ``W_DB_<zone>_kJ``).
+_ZONE_WORK_RE = re.compile(r"^W_DB_([A-Za-z][A-Za-z0-9]*)_kJ$")
+#: Pattern of the risk columns of :func:`sidecrash.injury.es2re_risks`.
+_RISK_RE = re.compile(r"^P_(head|torso|joint)_AIS[1-6]$")
+#: Quantity stems with a unit suffix, for the "wrong unit" check of :func:`metrics_table`.
+_UNIT_STEMS = MappingProxyType({
+    name.rsplit("_", 1)[0]: col.unit for name, col in METRIC_COLUMNS.items() if col.unit
+})
+_INTEGER_COLUMNS = ("test_no", "struck_vehicle_no")
+
+#: One parsed row: the cells by column and the line of each cell (key ``""``: the row's line).
+Row = tuple[dict[str, Any], dict[str, int]]
+
+
+def _column_kind(path: Path, line: int, column: str) -> str:
+    """``numeric``, ``risk``, ``zone`` or ``text`` for an allowed column; else InputError."""
+    if column in METRIC_COLUMNS:
+        return "numeric"
+    if column in TEXT_COLUMNS:
+        return "text"
+    if _RISK_RE.match(column):
+        return "risk"
+    if _ZONE_WORK_RE.match(column):
+        return "zone"
+    known = [*METRIC_COLUMNS, *TEXT_COLUMNS]
+    for name in known:
+        if column.lower() == name.lower():
+            raise InputError(f"{path}:{line}: column {column!r}", column,
+                             f"{name!r} (names are case-sensitive)")
+    for stem, unit in _UNIT_STEMS.items():
+        prefix = stem + "_"
+        if column.lower().startswith(prefix.lower()) and "_" not in column[len(prefix):]:
+            raise InputError(f"{path}:{line}: column {column!r}",
+                             f"unit {column[len(prefix):]!r}",
+                             f"{stem}_{unit} (unit {unit}; convert the values)")
+    zone = re.match(r"^W_DB_([A-Za-z][A-Za-z0-9]*)_(.+)$", column)
+    if zone:
+        raise InputError(f"{path}:{line}: column {column!r}", f"unit {zone.group(2)!r}",
+                         f"W_DB_{zone.group(1)}_kJ (unit kJ)")
+    raise InputError(f"{path}:{line}: column {column!r}", column,
+                     "one of: " + ", ".join(known)
+                     + ", P_head|torso|joint_AIS<n>, W_DB_<zone>_kJ")
+
+
+def _number(raw: Any) -> float | None:
+    """``raw`` as a float (possibly not finite), None for a boolean or a text that is not a number."""
+    if isinstance(raw, (bool, np.bool_)):
+        return None
+    try:
+        return float(raw)
+    except (TypeError, ValueError):
+        return None
+
+
+def _cell(path: Path, line: int, column: str, kind: str, raw: Any) -> Any:
+    """Convert and check one cell: what is allowed is decided once, and a bad cell is one error."""
+    where = f"{path}:{line}: column {column!r}"
+    empty = raw is None or (isinstance(raw, str) and raw.strip() == "")
+    if kind == "text":
+        if column == "source" and empty:
+            raise InputError(where, raw, "a non-empty provenance (who published the numbers)")
+        return "" if empty else str(raw).strip()
+    if empty:
+        return NAN
+    x = _number(raw)
+    spec = METRIC_COLUMNS.get(column)
+    if x is None:
+        unit = spec.unit if spec is not None else ("kJ" if kind == "zone" else "-")
+        allowed = "a number" if isinstance(raw, (bool, np.bool_)) else (
+            f"a number (unit {unit} is in the column name; write the value without a unit)")
+    elif not math.isfinite(x):
+        allowed = "a finite number or an empty cell"
+    elif kind == "risk":
+        allowed = None if 0.0 <= x <= 1.0 else "a probability 0 <= P <= 1 (a fraction, not %)"
+    elif kind == "zone":
+        allowed = None if x >= 0.0 else "a work >= 0 [kJ]"
+    else:
+        unit = f" [{spec.unit}]" if spec.unit else ""
+        allowed = (f"a number >= {spec.minimum:g}{unit}" if spec.minimum is not None and x < spec.minimum
+                   else f"a number <= {spec.maximum:g}{unit}" if spec.maximum is not None and x > spec.maximum
+                   else "an integer" if column in _INTEGER_COLUMNS and x != int(x) else None)
+    if allowed is not None:
+        raise InputError(where, raw, allowed)
+    return x
+
+
+def parse_csv(path: Path, text: str) -> tuple[list[str], int, list[tuple[int, list[str]]]]:
+    """Header, its line and the rows ``(line, fields)`` of a CSV metrics table (blank lines and
+    lines starting with :data:`CSV_COMMENT` skipped; every row as wide as the header)."""
+    reader = csv.reader(text.splitlines(keepends=True))
+    header = None
+    header_line = 0
+    rows = []
+    for fields in reader:
+        line = reader.line_num
+        if not fields or all(f.strip() == "" for f in fields):
+            continue
+        if fields[0].lstrip().startswith(CSV_COMMENT):
+            continue
+        if header is None:
+            header, header_line = [f.strip() for f in fields], line
+            continue
+        if len(fields) != len(header):
+            raise InputError(f"{path}:{line}: row", f"{len(fields)} fields",
+                             f"{len(header)} comma-separated fields, as the header on line "
+                             f"{header_line}")
+        rows.append((line, fields))
+    if header is None:
+        raise InputError(str(path), "no header line", "a CSV header with a 'source' column")
+    return header, header_line, rows
+
+
+def parse_yaml(path: Path) -> tuple[list[str], list[Row]]:
+    """Columns (in order of appearance) and rows of a YAML metrics table: a non-empty list of
+    mappings, or ``{metrics: [...]}``, read with :func:`sidecrash.yamlio.read_yaml_document`."""
+    data, node = read_yaml_document(path, "metrics table")
+    if isinstance(data, Mapping) and set(data) == {"metrics"}:
+        data = data["metrics"]
+        node = next(v for k, v in node.value if k.value == "metrics")
+    if not isinstance(data, list) or not data:
+        raise InputError(str(path), type(data).__name__,
+                         "a non-empty list of rows (mappings), or {metrics: [rows]}")
+    columns: list[str] = []
+    rows: list[Row] = []
+    for entry, item in zip(data, node.value):
+        line = item.start_mark.line + 1
+        if not isinstance(entry, Mapping):
+            raise InputError(f"{path}:{line}: row", entry, "a mapping column -> value")
+        lines = {str(key.value): value.start_mark.line + 1 for key, value in item.value}
+        columns.extend(str(key) for key in entry if str(key) not in columns)
+        rows.append(({str(k): v for k, v in entry.items()}, lines | {"": line}))
+    return columns, rows
+
+
+def _csv_rows(path: Path) -> tuple[list[str], list[Row], dict[str, str]]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError("metrics table", str(path), f"a readable UTF-8 file ({type(exc).__name__})") from None
+    header, header_line, fields = parse_csv(path, text)
+    duplicate = next((col for k, col in enumerate(header) if col in header[:k]), None)
+    if duplicate is not None:
+        raise InputError(f"{path}:{header_line}: column {duplicate!r}", duplicate, "unique column names")
+    kinds = {col: _column_kind(path, header_line, col) for col in header}
+    rows = [(dict(zip(header, values)), {"": line}) for line, values in fields]
+    if "source" not in kinds:
+        raise InputError(f"{path}:{header_line}: columns", header, "a 'source' column (provenance of each row)")
+    return header, rows, kinds
+
+
+def metrics_table(path: str | os.PathLike) -> pd.DataFrame:
+    """Read and validate a table of already-derived side impact metrics (CSV or YAML).
+
+    Columns are those of :func:`metrics_from_test` (the simulation summary's names, units in
+    the names): :data:`METRIC_COLUMNS` (numbers), :data:`TEXT_COLUMNS`, ``P_<region>_AIS<n>``
+    (probabilities as fractions) and ``W_DB_<zone>_kJ``.  ``source`` is required in every row
+    (the provenance of the published numbers).  Empty numeric cells are NaN.
+
+    CSV: a header line, then one row per test; lines starting with ``#`` are comments.  YAML:
+    a list of mappings (or ``{metrics: [...]}``), one mapping per test.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        ``*.csv``, ``*.yaml`` or ``*.yml``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per test; numeric columns float64, text columns str.  ``attrs["units"]`` maps
+        each column to its unit and ``attrs["source_file"]`` is the path.
+
+    Raises
+    ------
+    InputError
+        Unreadable file, no ``source`` column or an empty source, an unknown column, a column
+        whose name carries a wrong unit (``E_SI_J``, ``delta_v_B_mph``), a non-numeric or
+        out-of-range value: the message names the file, the line and the column.
+    """
+    p = Path(path)
+    kind = TABLE_SUFFIXES.get(p.suffix.lower())
+    if kind is None:
+        raise InputError("metrics table", str(p), "a file ending in " + ", ".join(TABLE_SUFFIXES))
+    if kind == "csv":
+        columns, rows, kinds = _csv_rows(p)
+    else:
+        columns, rows = parse_yaml(p)
+        kinds = {}
+    records: list[dict[str, Any]] = []
+    for entry, lines in rows:
+        for col in entry:
+            if col not in kinds:
+                kinds[col] = _column_kind(p, lines.get(col, lines[""]), col)
+        if "source" not in entry:
+            raise InputError(f"{p}:{lines['']}: column 'source'", None,
+                             "a 'source' entry in every row (provenance)")
+        records.append({col: _cell(p, lines.get(col, lines[""]), col, kinds[col], raw)
+                        for col, raw in entry.items()})
+    frame = pd.DataFrame(records, columns=columns)
+    units = {}
+    for col in columns:
+        if kinds[col] == "text":
+            frame[col] = frame[col].fillna("").astype(str)
+            units[col] = "text"
+        else:
+            frame[col] = frame[col].astype("float64")
+            units[col] = (METRIC_COLUMNS[col].unit if col in METRIC_COLUMNS
+                          else "kJ" if kinds[col] == "zone" else "-") or "-"
+    frame.attrs["units"] = units
+    frame.attrs["source_file"] = str(p)
+    return frame
