@@ -255,6 +255,7 @@ properties:
                   description: Parameter set whose struck-car zones integrate the crush profile (name or YAML file; default sedan-2001).
                 seat:
                   type: [string, integer]
+                  x-allowed: a seat code such as '01' (driver)
                   description: Seat code of the dummy (default "01", the driver).
                 side:
                   enum: [left, right, null]
@@ -284,7 +285,7 @@ properties:
                 kinematics_channels:
                   type: [array, "null"]
                   minItems: 1
-                  items: {type: integer, minimum: 1}
+                  not: {type: array, contains: {not: {type: integer, minimum: 1}}}
                   x-allowed: a non-empty list of curve numbers (integers >= 1), or null
                   description: Curve numbers for the struck-car lateral acceleration instead of the automatic choice.
                 assume_es2re:
