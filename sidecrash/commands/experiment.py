@@ -173,9 +173,10 @@ def parse_crush_mm(text: str) -> list[float]:
         try:
             value = float(part)
         except ValueError:
-            raise InputError(f"--crush-mm value {i + 1}", part, "a number [mm]") from None
-        if not (math.isfinite(value) and value >= 0.0):
-            raise InputError(f"--crush-mm value {i + 1}", part, "a finite depth >= 0 [mm]")
+            value = None
+        if value is None or not (math.isfinite(value) and value >= 0.0):
+            raise InputError(f"--crush-mm value {i + 1}", part,
+                             "a number [mm]" if value is None else "a finite depth >= 0 [mm]")
         values.append(value)
     if len(values) < 2:
         raise InputError("--crush-mm", text, "at least two comma-separated depths C1,C2,... [mm]")

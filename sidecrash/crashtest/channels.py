@@ -25,6 +25,7 @@ from .model import Channel, CrashTest, seat_code
 __all__ = [
     "check_time_base",
     "rib_sides",
+    "check_side",
     "head_resultant_g",
     "rib_deflection_mm",
     "RIB_ATTACHMENTS",
@@ -62,6 +63,13 @@ def check_time_base(channel: Channel, t_ref_s: np.ndarray, reference: str) -> No
         raise InputError(f"{channel.source}: curve {channel.curve_no} time base",
                          f"{channel.t_s.size} samples from {channel.t_s[0]!r} s",
                          f"the time base of {reference} ({t_ref_s.size} samples from {t_ref_s[0]!r} s)")
+
+
+def check_side(side: Any, allow_none: bool = False) -> None:
+    """One InputError unless ``side`` is a struck side of :data:`RIB_ATTACHMENTS` (``left`` or
+    ``right``; None too with ``allow_none``)."""
+    if not ((side is None and allow_none) or side in RIB_ATTACHMENTS):
+        raise InputError("side", side, "one of: " + ", ".join(RIB_ATTACHMENTS))
 
 
 def rib_sides(test: CrashTest, vehicle: int, seat: Any = None) -> list[str]:
@@ -158,8 +166,7 @@ def rib_deflection_mm(test: CrashTest, seat: Any, *, vehicle: int | None = None,
                 f"{veh} (pass side='left' or 'right'); codes: "
                 + ", ".join(f"{k}={'/'.join(v)}" for k, v in RIB_ATTACHMENTS.items()))
         side = sides[0]
-    if side not in RIB_ATTACHMENTS:
-        raise InputError("side", side, "one of: " + ", ".join(RIB_ATTACHMENTS))
+    check_side(side)
     worst = -math.inf
     for attachment in RIB_ATTACHMENTS[side]:
         number = test.pick_channel(vehicle=veh, attachment=attachment, location=seat,

@@ -50,7 +50,7 @@ from ..errors import InputError
 from ..params import load_parameter_set
 from ..units import J_PER_KJ, M_PER_MM
 from ..vehicle import Vehicle, vehicle_from_params
-from .model import CrashTest, finite, vehicle_row
+from .model import CrashTest, finite, named_errors, vehicle_row
 
 __all__ = [
     "CrushProfile",
@@ -59,6 +59,7 @@ __all__ = [
     "deformation_work_from_profile",
     "crash3_energy",
     "crash3_from",
+    "crush_depths",
     "crush_from_test",
     "profile_from_spec",
     "struck_side_work",
@@ -103,6 +104,18 @@ def checked_elastic_fraction(value: Any, field_name: str = "elastic_fraction") -
 # ---------------------------------------------------------------------------------------------
 
 
+def crush_depths(field_name: str, values: Any, unit: str = "m") -> tuple[float, ...]:
+    """Crush depths C1..Cn as finite numbers >= 0 [``unit``], at least two; else one InputError
+    naming ``field_name`` (or the offending ``field_name[i]``)."""
+    try:
+        raw = list(values)
+    except TypeError:
+        raw = None
+    if raw is None or len(raw) < 2:
+        raise InputError(field_name, values if raw is None else raw, f"at least 2 crush depths [{unit}] (C1..Cn)")
+    return tuple(finite(f"{field_name}[{i}]", c, minimum=0.0, unit=unit) for i, c in enumerate(raw))
+
+
 @dataclass(frozen=True)
 class CrushProfile:
     """Crush depths C1..Cn measured at equally spaced stations along the struck side.
@@ -128,11 +141,7 @@ class CrushProfile:
     source: str = "user"
 
     def __post_init__(self):
-        values = tuple(finite(f"crush_m[{i}]", c, minimum=0.0, unit="m")
-                       for i, c in enumerate(self.crush_m))
-        if len(values) < 2:
-            raise InputError("crush_m", list(self.crush_m), "at least 2 crush depths [m]")
-        object.__setattr__(self, "crush_m", values)
+        object.__setattr__(self, "crush_m", crush_depths("crush_m", self.crush_m))
         object.__setattr__(self, "width_m", finite("width_m", self.width_m, minimum=0.0,
                                                     exclusive=True, unit="m"))
         object.__setattr__(self, "centre_u_m", finite("centre_u_m", self.centre_u_m,
@@ -142,8 +151,7 @@ class CrushProfile:
     def from_mm(cls, crush_mm: Iterable[float], width_m: float, centre_u_m: float = 0.0,
                 source: str = "user") -> "CrushProfile":
         """Profile from depths in millimetres (as NHTSA's DPD1..DPD6) [mm -> m]."""
-        values = [finite(f"crush_mm[{i}]", c, minimum=0.0, unit="mm")
-                  for i, c in enumerate(crush_mm)]
+        values = crush_depths("crush_mm", crush_mm, "mm")
         return cls(tuple(c * M_PER_MM for c in values), width_m, centre_u_m, source)
 
     @property
@@ -169,12 +177,10 @@ def _profile_arrays(crush_m_by_station: Any) -> tuple[np.ndarray, np.ndarray]:
             pairs = [tuple(p) for p in crush_m_by_station]
         except TypeError:
             pairs = None
-        if pairs is None or any(len(p) != 2 for p in pairs):
-            raise InputError("crush_m_by_station", crush_m_by_station,
-                             "a CrushProfile, a mapping station u [m] -> crush [m] or "
-                             "(u [m], crush [m]) pairs")
-    if len(pairs) < 2:
-        raise InputError("crush_m_by_station", pairs, "at least 2 stations")
+    if pairs is None or any(len(p) != 2 for p in pairs) or len(pairs) < 2:
+        raise InputError("crush_m_by_station", crush_m_by_station if pairs is None else pairs,
+                         "a CrushProfile, a mapping station u [m] -> crush [m] or (u [m], crush [m]) "
+                         "pairs, at least 2 stations")
     u = np.array([finite(f"crush_m_by_station station {i}", p[0], unit="m")
                   for i, p in enumerate(pairs)])
     c = np.array([finite(f"crush_m_by_station[{p[0]!r}]", p[1], minimum=0.0, unit="m")
@@ -392,13 +398,7 @@ def crash3_energy(crush_m: Iterable[float], width_m: float, A_N_per_m: float,
     """
     if rule not in CRASH3_RULES:
         raise InputError("rule", rule, "one of: " + ", ".join(CRASH3_RULES))
-    try:
-        raw = list(crush_m)
-    except TypeError:
-        raise InputError("crush_m", crush_m, "a sequence of crush depths [m]") from None
-    c = np.array([finite(f"crush_m[{i}]", x, minimum=0.0, unit="m") for i, x in enumerate(raw)])
-    if c.size < 2:
-        raise InputError("crush_m", raw, "at least 2 crush depths [m] (C1..Cn)")
+    c = np.array(crush_depths("crush_m", crush_m))
     coeff = Crash3Coefficients(A_N_per_m, B_N_per_m2, G)
     width = finite("width_m", width_m, minimum=0.0, exclusive=True, unit="m")
     a, b = coeff.A_N_per_m, coeff.B_N_per_m2
@@ -422,17 +422,18 @@ def crash3_from(value: Any) -> Crash3Coefficients:
     if isinstance(value, Crash3Coefficients):
         return value
     if isinstance(value, Mapping):
-        extra = sorted(set(value) - set(CRASH3_KEYS))
-        if extra or not {"A_N_per_m", "B_N_per_m2"} <= set(value):
-            raise InputError("crash3", dict(value),
-                             "a mapping with A_N_per_m, B_N_per_m2 and optionally G_N, source")
-        return Crash3Coefficients(**value)
-    try:
-        a, b = value
-    except (TypeError, ValueError):
-        raise InputError("crash3", value, "a Crash3Coefficients, a mapping or a pair (A [N/m], "
-                                          "B [N/m^2])") from None
-    return Crash3Coefficients(a, b)
+        if set(value) <= set(CRASH3_KEYS) and {"A_N_per_m", "B_N_per_m2"} <= set(value):
+            return Crash3Coefficients(**value)
+        allowed = "a mapping with A_N_per_m, B_N_per_m2 and optionally G_N, source"
+    else:
+        try:
+            pair = tuple(value)
+        except TypeError:
+            pair = ()
+        if len(pair) == 2:
+            return Crash3Coefficients(*pair)
+        allowed = "a Crash3Coefficients, a mapping or a pair (A [N/m], B [N/m^2])"
+    raise InputError("crash3", dict(value) if isinstance(value, Mapping) else value, allowed)
 
 
 def crush_from_test(test: CrashTest, vehicle: int,
@@ -443,15 +444,12 @@ def crush_from_test(test: CrashTest, vehicle: int,
     names = [f"DPD{i}" for i in range(1, N_NHTSA_CRUSH + 1)]
     for name in [*names, "LENCNT"]:
         value = row[name]
-        if not (isinstance(value, (int, float, np.floating)) and math.isfinite(value)
-                and value >= 0):
+        number = isinstance(value, (int, float, np.floating)) and math.isfinite(value)
+        if not (number and (value > 0 if name == "LENCNT" else value >= 0)):
             raise InputError(f"{test.source}: VEHICLE[VEHNO={vehicle}].{name}", value,
-                             "a crush depth / contact length >= 0 [mm] (crush='test' reads "
-                             "DPD1..DPD6 and LENCNT)")
+                             "a damage width > 0 [mm]" if number and name == "LENCNT" else
+                             "a crush depth / contact length >= 0 [mm] (crush='test' reads DPD1..DPD6 and LENCNT)")
     width_m = float(row["LENCNT"]) * M_PER_MM
-    if width_m <= 0:
-        raise InputError(f"{test.source}: VEHICLE[VEHNO={vehicle}].LENCNT", row["LENCNT"],
-                         "a damage width > 0 [mm]")
     profile = CrushProfile.from_mm([row[n] for n in names], width_m, centre_u_m,
                                    source=f"NHTSA VEHICLE record of vehicle {vehicle}: "
                                           "DPD1..DPD6 over LENCNT")
@@ -483,12 +481,10 @@ def profile_from_spec(spec: Mapping[str, Any], where: str = "crush",
     values = spec[depths[0]]
     centre = spec.get("centre_u_m", 0.0)
     text = str(spec.get("source", source))
-    try:
+    with named_errors(where):
         if depths[0] == "crush_mm":
             return CrushProfile.from_mm(values, spec["width_m"], centre, text)
         return CrushProfile(tuple(values), spec["width_m"], centre, text)
-    except InputError as exc:
-        raise InputError(f"{where}.{exc.field}", exc.value, exc.allowed) from None
 
 
 def struck_side_work(test: CrashTest, vehicle: int, crush: Any, crash3: Any, *, params: Any,
@@ -502,8 +498,9 @@ def struck_side_work(test: CrashTest, vehicle: int, crush: Any, crash3: Any, *, 
     vehicle : int
         VEHNO of the struck car.
     crush : None, "test", CrushProfile, mapping or pairs
-        None: no W_DB (noted); ``"test"``: :func:`crush_from_test` centred at ``centre_u_m``
-        [m]; a profile or mapping station u [m] -> crush [m].
+        As checked by :class:`~sidecrash.crashtest.metrics.MetricOptions`: None: no W_DB
+        (noted); ``"test"``: :func:`crush_from_test` centred at ``centre_u_m`` [m]; a profile or
+        mapping station u [m] -> crush [m].
     crash3 : optional
         CRASH3 coefficients (:func:`crash3_from`): :func:`crash3_energy` instead of the zone
         characteristics (a mapping of stations must then be equally spaced).
@@ -523,10 +520,7 @@ def struck_side_work(test: CrashTest, vehicle: int, crush: Any, crash3: Any, *, 
     """
     out: dict[str, Any] = {}
     notes: list[str] = []
-    if isinstance(crush, str):
-        if crush != "test":
-            raise InputError("crush", crush, "None, 'test', a CrushProfile or a mapping "
-                                             "station u [m] -> crush [m]")
+    if crush == "test":
         crush, note = crush_from_test(test, vehicle, centre_u_m)
         notes.append(note)
     if crush is None:

@@ -159,13 +159,10 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
         if stripped.startswith("#"):
             comments.append(stripped)
             continue
-        if current is None:
+        if current is None or current == "END":
             raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
-                             "'#' comments or a section marker such as '----- TEST -----' "
-                             "before the first record")
-        if current == "END":
-            raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
-                             "nothing after '----- END -----'")
+                             "nothing after '----- END -----'" if current else
+                             "'#' comments or a section marker such as '----- TEST -----' before the first record")
         records[current].append((line_no, line))
     missing = [name for name in REQUIRED_SECTIONS if name not in marker_line]
     if missing:
@@ -236,12 +233,10 @@ def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndar
         lines.pop()
     provenance = (f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
                   f"(INSTRUMENTATION row of curve {row['CURNO']})")
-    if len(lines) < n_expected:
-        raise InputError(_where(path, len(lines) + 1, "line count"),
-                         f"end of file after {len(lines)} lines", provenance)
-    if len(lines) > n_expected:
-        raise InputError(_where(path, n_expected + 1, "line count"),
-                         f"{len(lines)} lines", provenance)
+    if len(lines) != n_expected:
+        short = len(lines) < n_expected
+        raise InputError(_where(path, (len(lines) if short else n_expected) + 1, "line count"),
+                         f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines", provenance)
     t_file = np.empty(n_expected)
     values = np.empty(n_expected)
     for index, raw in enumerate(lines):

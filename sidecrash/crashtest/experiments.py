@@ -38,6 +38,7 @@ from ..studyconfig import SCHEMA_PATH
 from . import fetch as fetching
 from . import metrics
 from .metrics import EXPERIMENT_METRICS, TEXT_COLUMNS, MetricOptions
+from .model import named_errors
 from .table import TABLE_SUFFIXES, metrics_table
 
 __all__ = [
@@ -153,10 +154,8 @@ def _entry(k: int, item: Mapping[str, Any], config: Mapping[str, Any], cwd: str 
         raise InputError(f"{name}.table", path, "a file ending in " + ", ".join(TABLE_SUFFIXES) if resolved.is_file()
                          else f"an existing metrics table (.csv, .yaml, .yml); {resolved} is not a file")
     if kind == "table" and read_tables:
-        try:
+        with named_errors(f"{name}.table", ": "):
             metrics_table(resolved)
-        except InputError as exc:
-            raise InputError(f"{name}.table: {exc.field}", exc.value, exc.allowed) from None
     return ExperimentEntry(k, kind, path, resolved, options)
 
 
@@ -288,11 +287,8 @@ def experiments_table(tests: Sequence[Mapping[str, Any]], cwd: str | Path | None
     records = []
     for entry in entries:
         if entry.kind == "nhtsa_test" and not entry.resolved.is_dir():
-            try:
+            with named_errors(f"experiments.tests[{entry.index}].nhtsa_test", ": "):
                 fetching.fetch_test(entry.test_no, entry.fmt)
-            except InputError as exc:
-                raise InputError(f"experiments.tests[{entry.index}].nhtsa_test: {exc.field}", exc.value,
-                                 exc.allowed) from None
             log.info("experiments.tests[%d]: fetched NHTSA test %d (%s) into %s", entry.index, entry.test_no,
                      entry.fmt, entry.resolved)
         if entry.kind in NHTSA_KINDS:

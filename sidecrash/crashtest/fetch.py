@@ -179,15 +179,12 @@ def parse_test_number(value: Any, field: str = "test number") -> int:
     """
     allowed = (f"an NHTSA test number 1..{MAX_TEST_NUMBER} (digits, optionally zero-padded "
                "or after a 'v': 5146, 05146, v05146)")
-    if isinstance(value, bool):
-        raise InputError(field, value, allowed)
-    if isinstance(value, int):
+    number = None
+    if isinstance(value, int) and not isinstance(value, bool):
         number = value
     elif isinstance(value, str) and _TEST_NUMBER_RE.match(value.strip()):
         number = int(_TEST_NUMBER_RE.match(value.strip()).group(1))
-    else:
-        raise InputError(field, value, allowed)
-    if not 1 <= number <= MAX_TEST_NUMBER:
+    if number is None or not 1 <= number <= MAX_TEST_NUMBER:
         raise InputError(field, value, allowed)
     return number
 

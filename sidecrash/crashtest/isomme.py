@@ -209,9 +209,18 @@ _BARRIER_WORDS = ("BARRIER", "POLE", "WALL")
 # ---------------------------------------------------------------------------------------------
 
 
-def _read_text(path: Path) -> str:
+def _read_text(path: Path, head_only: bool = False) -> str:
+    """The text of an ISO-MME file (UTF-8, else ISO-8859-1); ``head_only``: only up to the first
+    value line of a channel file (read in blocks, not the whole file)."""
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as handle:
+            raw = handle.read(_HEAD_BYTES if head_only else -1)
+            while head_only and raw and not any(b":" not in line and line.strip()
+                                                for line in raw.split(b"\n")[:-1]):
+                more = handle.read(_HEAD_BYTES)
+                if not more:
+                    break
+                raw += more
     except OSError as exc:
         raise InputError(str(path), type(exc).__name__, "a readable ISO-MME file") from None
     try:
@@ -286,9 +295,10 @@ class _Header:
         try:
             value = float(text)
         except ValueError:
-            raise InputError(where, text, "an integer" if integer else "a number") from None
-        if not math.isfinite(value) or (integer and value != int(value)):
-            raise InputError(where, text, "an integer" if integer else "a finite number")
+            value = None
+        if value is None or not math.isfinite(value) or (integer and value != int(value)):
+            raise InputError(where, text, "an integer" if integer else "a number" if value is None
+                             else "a finite number")
         return int(value) if integer else value
 
 
@@ -454,22 +464,7 @@ class _ChannelFile:
 
 def _head_lines(path: Path) -> list[str]:
     """The lines of a channel file up to its first value (read in blocks, not the whole file)."""
-    try:
-        with path.open("rb") as handle:
-            raw = handle.read(_HEAD_BYTES)
-            while raw and not any(b":" not in line and line.strip()
-                                  for line in raw.split(b"\n")[:-1]):
-                more = handle.read(_HEAD_BYTES)
-                if not more:
-                    break
-                raw += more
-    except OSError as exc:
-        raise InputError(str(path), type(exc).__name__, "a readable ISO-MME file") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        text = raw.decode("latin-1")
-    return text.splitlines()
+    return _read_text(path, head_only=True).splitlines()
 
 
 def _channel_header(path: Path, code: Code, where_chn: str) -> tuple[_Header, int]:

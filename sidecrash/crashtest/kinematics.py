@@ -48,7 +48,7 @@ from ..energy import kinetic_energy_J
 from ..errors import InputError
 from ..signals import DEFAULT_CFC, cfc_filter, integrate
 from ..units import G_ACCEL_m_s2, J_PER_KJ, m_s_to_kmh
-from .channels import G_UNITS, check_time_base, rib_sides
+from .channels import G_UNITS, check_side, check_time_base, rib_sides
 from .model import TWO_VEHICLE_CONFIGURATIONS, CrashTest, finite, vehicle_row
 
 __all__ = [
@@ -342,8 +342,7 @@ def struck_car_kinematics(test: CrashTest, *, vehicle: int | None = None,
         file), missing VEHTWT, or a bad ``channels`` entry.
     """
     veh = require_side_test(test) if vehicle is None else int(vehicle)
-    if side is not None and side not in SILL_ATTACHMENTS:
-        raise InputError("side", side, "one of: " + ", ".join(SILL_ATTACHMENTS))
+    check_side(side, allow_none=True)
     notes: list[str] = []
     mass = (struck_mass_kg(test, veh) if mass_kg is None
             else finite("mass_kg", mass_kg, minimum=0.0, exclusive=True, unit="kg"))

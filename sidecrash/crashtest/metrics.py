@@ -49,7 +49,7 @@ from ..units import J_PER_KJ, kmh_to_m_s
 from .channels import head_resultant_g, rib_deflection_mm
 from .crush import crash3_from, profile_from_spec, struck_side_work
 from .kinematics import StruckKinematics, require_side_test, struck_car_kinematics
-from .model import CrashTest, dummy_family, is_es2re, seat_code, vehicle_row
+from .model import CrashTest, dummy_family, is_es2re, named_errors, seat_code, vehicle_row
 from .read import read_test
 
 __all__ = [
@@ -214,9 +214,17 @@ class MetricOptions:
     assume_es2re: bool = False
 
     def __post_init__(self):
-        if self.crash3 is not None and self.crush is None:
-            raise InputError("crash3", self.crash3, "a crush profile as well (crush: 'test' or a profile): "
-                                                    "CRASH3 integrates the crush")
+        # The rules between the options, the same for the API, the config and the command line.
+        if isinstance(self.crush, str) and self.crush != "test":
+            problem = ("crush", self.crush, "None (null), 'test' (the test's DPD1..DPD6 over LENCNT), a CrushProfile, "
+                                            "a profile mapping {crush_mm | crush_m, width_m, centre_u_m, source} or a "
+                                            "mapping station u [m] -> crush [m]")
+        elif self.crash3 is not None and self.crush is None:
+            problem = ("crash3", self.crash3, "a crush profile as well (crush: 'test' or a profile): CRASH3 integrates "
+                                              "the crush")
+        else:
+            return
+        raise InputError(*problem)
 
     @classmethod
     def from_config(cls, options: Mapping[str, Any] | None, where: str) -> "MetricOptions":
@@ -229,18 +237,12 @@ class MetricOptions:
                 load_parameter_set(values["params"])
             except InputError as exc:
                 raise InputError(f"{where}.params", exc.value, exc.allowed) from None
-        crush = values.get("crush")
-        try:
-            if isinstance(crush, Mapping):
-                values["crush"] = profile_from_spec(crush, "crush", source="experiments config")
-            elif crush not in (None, "test"):
-                raise InputError("crush", crush, "null, 'test' (the test's DPD1..DPD6 over LENCNT) or a profile "
-                                                 "mapping {crush_mm | crush_m, width_m, centre_u_m, source}")
+        with named_errors(where):
+            if isinstance(values.get("crush"), Mapping):
+                values["crush"] = profile_from_spec(values["crush"], "crush", source="experiments config")
             if values.get("crash3") is not None:
                 values["crash3"] = crash3_from(dict(values["crash3"]))
             return cls(**values)
-        except InputError as exc:
-            raise InputError(f"{where}.{exc.field}", exc.value, exc.allowed) from None
 
     def given(self, keys: Sequence[str]) -> dict[str, Any]:
         """The options named in ``keys`` as keyword arguments of :func:`metrics_from_test`."""

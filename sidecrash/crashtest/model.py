@@ -30,7 +30,8 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -49,6 +50,7 @@ __all__ = [
     "TABLE_BY_SECTION",
     "frame",
     "finite",
+    "named_errors",
     "vehicle_row",
     "norm_text",
     "seat_code",
@@ -354,6 +356,16 @@ def finite(field_name: str, value: Any, *, minimum: float | None = None,
     return x
 
 
+@contextmanager
+def named_errors(prefix: str, separator: str = ".") -> Iterator[None]:
+    """Re-raise an InputError of the block with its field inside ``prefix``
+    (``prefix.field``): an option, an entry or a file names where its values came from."""
+    try:
+        yield
+    except InputError as exc:
+        raise InputError(f"{prefix}{separator}{exc.field}", exc.value, exc.allowed) from None
+
+
 def vehicle_row(test: "CrashTest", vehicle: int) -> Mapping[str, Any]:
     """The VEHICLE record of vehicle ``vehicle`` (VEHNO) as a mapping field -> value."""
     rows = test.vehicles[test.vehicles["VEHNO"] == int(vehicle)]
@@ -652,9 +664,6 @@ class CrashTest:
         where = (f"vehicle {vehicle}, attachment {attachment}, axis {axis or 'any'}, "
                  f"location {seat_code(location)}"
                  + (f", units {'/'.join(sorted(units))}" if units is not None else ""))
-        if not listed:
-            raise InputError(f"{self.source}: channel", where, "a curve listed in "
-                             "INSTRUMENTATION for this measurement point")
         usable = [c for c in listed if self._rows[c]["DASTAT"] in USABLE_STATUSES
                   and c in self._signal_files]
         if not usable:
@@ -662,7 +671,8 @@ class CrashTest:
                                f"{'' if c in self._signal_files else ', no file'}"
                                for c in listed)
             raise InputError(f"{self.source}: channel", where,
-                             f"a usable curve with a signal file (found {states})")
+                             f"a usable curve with a signal file (found {states})" if listed else
+                             "a curve listed in INSTRUMENTATION for this measurement point")
         primary = [c for c in usable if norm_text(self._rows[c]["CHSTAT"]) == "P"]
         return (primary or usable)[0]
 

@@ -39,9 +39,10 @@ def read_test(path) -> CrashTest:
     InputError
         One error naming the file and line (EV5) or record / byte offset (UDS) and field.
     """
-    if not isinstance(path, (str, os.PathLike)):
-        raise InputError("path", path, "a path to a test folder, a .EV5 file or a UDS-1992 file")
-    target = Path(path)
+    target = Path(path) if isinstance(path, (str, os.PathLike)) else None
+    if target is None or not (target.is_dir() or target.is_file()):
+        raise InputError("path", path if target is None else str(target),
+                         "an existing folder, .EV5 file, UDS-1992 file or ISO-MME .mme file")
     if isomme.is_mme(target):
         return isomme.read_mme(target)
     if target.is_dir():
@@ -57,8 +58,6 @@ def read_test(path) -> CrashTest:
             return read_uds(uds, target)
         raise InputError(f"{target}", "no .EV5 or .uds file",
                          "a folder with v<test>.EV5 (EV5 ASCII X-Y) or UDS-1992 *.uds files")
-    if not target.is_file():
-        raise InputError("path", str(target), "an existing folder, .EV5 file or UDS-1992 file")
     if target.suffix.lower() == EV5_SUFFIX:
         return read_ev5(target)
     if is_uds_file(target):

@@ -54,7 +54,8 @@ Row = tuple[dict[str, Any], dict[str, int]]
 
 
 def _column_kind(path: Path, line: int, column: str) -> str:
-    """``numeric``, ``risk``, ``zone`` or ``text`` for an allowed column; else InputError."""
+    """``numeric``, ``risk``, ``zone`` or ``text`` for an allowed column; else one InputError
+    saying what the column was probably meant to be (case, unit) or listing the allowed ones."""
     if column in METRIC_COLUMNS:
         return "numeric"
     if column in TEXT_COLUMNS:
@@ -64,23 +65,20 @@ def _column_kind(path: Path, line: int, column: str) -> str:
     if _ZONE_WORK_RE.match(column):
         return "zone"
     known = [*METRIC_COLUMNS, *TEXT_COLUMNS]
-    for name in known:
-        if column.lower() == name.lower():
-            raise InputError(f"{path}:{line}: column {column!r}", column,
-                             f"{name!r} (names are case-sensitive)")
-    for stem, unit in _UNIT_STEMS.items():
-        prefix = stem + "_"
-        if column.lower().startswith(prefix.lower()) and "_" not in column[len(prefix):]:
-            raise InputError(f"{path}:{line}: column {column!r}",
-                             f"unit {column[len(prefix):]!r}",
-                             f"{stem}_{unit} (unit {unit}; convert the values)")
+    same = next((name for name in known if column.lower() == name.lower()), None)
+    stem = next((stem for stem in _UNIT_STEMS if column.lower().startswith(stem.lower() + "_")
+                 and "_" not in column[len(stem) + 1:]), None)
     zone = re.match(r"^W_DB_([A-Za-z][A-Za-z0-9]*)_(.+)$", column)
-    if zone:
-        raise InputError(f"{path}:{line}: column {column!r}", f"unit {zone.group(2)!r}",
-                         f"W_DB_{zone.group(1)}_kJ (unit kJ)")
-    raise InputError(f"{path}:{line}: column {column!r}", column,
-                     "one of: " + ", ".join(known)
-                     + ", P_head|torso|joint_AIS<n>, W_DB_<zone>_kJ")
+    if same is not None:
+        value, allowed = column, f"{same!r} (names are case-sensitive)"
+    elif stem is not None:
+        unit = _UNIT_STEMS[stem]
+        value, allowed = f"unit {column[len(stem) + 1:]!r}", f"{stem}_{unit} (unit {unit}; convert the values)"
+    elif zone:
+        value, allowed = f"unit {zone.group(2)!r}", f"W_DB_{zone.group(1)}_kJ (unit kJ)"
+    else:
+        value, allowed = column, "one of: " + ", ".join(known) + ", P_head|torso|joint_AIS<n>, W_DB_<zone>_kJ"
+    raise InputError(f"{path}:{line}: column {column!r}", value, allowed)
 
 
 def _number(raw: Any) -> float | None:

@@ -185,6 +185,14 @@ def _record_where(path: Path, index: int, field_name: str | None = None,
     return f"{where}: {field_name}" if field_name else where
 
 
+def _expect(path: Path, index: int, layout: Mapping[str, tuple[int, str, int]] | None, name: str, value: Any,
+            accepted: Any, allowed: str, normalised: Any = None) -> None:
+    """The one check of a coded field: ``value`` (or its ``normalised`` spelling) must be in
+    ``accepted``, else one InputError naming the record, its byte offset and the field."""
+    if (value if normalised is None else normalised) not in accepted:
+        raise InputError(_record_where(path, index, name, layout), value, allowed)
+
+
 def _plausible_index_pair(nfp: int, nlp: int) -> bool:
     return (abs(nfp) <= UDS_MAX_PLAUSIBLE_INDEX and abs(nlp) <= UDS_MAX_PLAUSIBLE_INDEX
             and nfp <= nlp)
@@ -217,34 +225,26 @@ def parse_headers(path: Path) -> tuple[dict, dict | None, dict, _UdsCurve]:
                          f"a non-zero multiple of {UDS_RECORD_BYTES} bytes (fixed records)")
     n_records = size // UDS_RECORD_BYTES
     header_raw = head[:UDS_RECORD_BYTES]
-    if _tag(header_raw) != UDS_FILEVER:
-        raise InputError(_record_where(path, 0, "FILEVER", UDS_HEADER_LAYOUT),
-                         _tag(header_raw), f"{UDS_FILEVER!r}")
+    _expect(path, 0, UDS_HEADER_LAYOUT, "FILEVER", _tag(header_raw), (UDS_FILEVER,), f"{UDS_FILEVER!r}")
     numform_raw = header_raw[slice(*_span(UDS_HEADER_LAYOUT, "NUMFORM"))]
     numform = numform_raw.decode("latin-1").strip(" \x00").upper()
-    if numform not in UDS_BYTE_ORDER:
-        raise InputError(_record_where(path, 0, "NUMFORM", UDS_HEADER_LAYOUT), numform,
-                         "one of: " + ", ".join(UDS_BYTE_ORDER))
+    _expect(path, 0, UDS_HEADER_LAYOUT, "NUMFORM", numform, UDS_BYTE_ORDER, "one of: " + ", ".join(UDS_BYTE_ORDER))
     nchan_raw = header_raw[slice(*_span(UDS_HEADER_LAYOUT, "NCHAN"))]
     nchan = _uds_int(nchan_raw, numform)
-    if not 1 <= nchan <= UDS_MAX_PLAUSIBLE_NCHAN:
-        swapped = _uds_int(nchan_raw, numform, swapped=True)
-        if 1 <= swapped <= UDS_MAX_PLAUSIBLE_NCHAN:
-            raise InputError(
-                _record_where(path, 0, "NCHAN", UDS_HEADER_LAYOUT), nchan,
-                f"1..{UDS_MAX_PLAUSIBLE_NCHAN} in the byte order of NUMFORM {numform!r} "
-                f"({UDS_BYTE_ORDER[numform]}-endian); the other byte order gives {swapped}: "
-                "the byte order does not match NUMFORM")
-        raise InputError(_record_where(path, 0, "NCHAN", UDS_HEADER_LAYOUT), nchan,
-                         f"1..{UDS_MAX_PLAUSIBLE_NCHAN} (corrupt header)")
+    swapped = _uds_int(nchan_raw, numform, swapped=True)
+    if 1 <= nchan <= UDS_MAX_PLAUSIBLE_NCHAN:
+        allowed = "1 (one channel per file, as NHTSA's reader supports)"
+    elif 1 <= swapped <= UDS_MAX_PLAUSIBLE_NCHAN:
+        allowed = (f"1..{UDS_MAX_PLAUSIBLE_NCHAN} in the byte order of NUMFORM {numform!r} "
+                   f"({UDS_BYTE_ORDER[numform]}-endian); the other byte order gives {swapped}: "
+                   "the byte order does not match NUMFORM")
+    else:
+        allowed = f"1..{UDS_MAX_PLAUSIBLE_NCHAN} (corrupt header)"
+    _expect(path, 0, UDS_HEADER_LAYOUT, "NCHAN", nchan, (1,), allowed)
     header = _decode_record(header_raw, UDS_HEADER_LAYOUT, numform)
     header["NUMFORM"] = numform
-    if header["NCHAN"] != 1:
-        raise InputError(_record_where(path, 0, "NCHAN", UDS_HEADER_LAYOUT), header["NCHAN"],
-                         "1 (one channel per file, as NHTSA's reader supports)")
-    if header["DIMSYS"].strip().upper() not in UDS_DIMSYS:
-        raise InputError(_record_where(path, 0, "DIMSYS", UDS_HEADER_LAYOUT), header["DIMSYS"],
-                         "one of: " + ", ".join(UDS_DIMSYS) + " (metric NHTSA files)")
+    _expect(path, 0, UDS_HEADER_LAYOUT, "DIMSYS", header["DIMSYS"], UDS_DIMSYS,
+            "one of: " + ", ".join(UDS_DIMSYS) + " (metric NHTSA files)", header["DIMSYS"].strip().upper())
     index = 1
     cmp2 = None
     if n_records > index and _tag(head[index * UDS_RECORD_BYTES:]) == UDS_TAG_CMP2:
@@ -255,9 +255,8 @@ def parse_headers(path: Path) -> tuple[dict, dict | None, dict, _UdsCurve]:
         raise InputError(_record_where(path, index), "end of file",
                          f"a {UDS_TAG_CURVE!r} record (file has {n_records} records)")
     curve_raw = head[index * UDS_RECORD_BYTES:(index + 1) * UDS_RECORD_BYTES]
-    if _tag(curve_raw) != UDS_TAG_CURVE:
-        raise InputError(_record_where(path, index, "TAG", UDS_CURVE_LAYOUT), _tag(curve_raw),
-                         f"{UDS_TAG_CURVE!r}" + ("" if cmp2 else f" or {UDS_TAG_CMP2!r}"))
+    _expect(path, index, UDS_CURVE_LAYOUT, "TAG", _tag(curve_raw), (UDS_TAG_CURVE,),
+            f"{UDS_TAG_CURVE!r}" + ("" if cmp2 else f" or {UDS_TAG_CMP2!r}"))
     curve = _decode_record(curve_raw, UDS_CURVE_LAYOUT, numform)
     nfp, nlp = curve["NFP"], curve["NLP"]
     if not _plausible_index_pair(nfp, nlp):
@@ -272,12 +271,10 @@ def parse_headers(path: Path) -> tuple[dict, dict | None, dict, _UdsCurve]:
                          f"NFP <= NLP with |NFP|, |NLP| <= {UDS_MAX_PLAUSIBLE_INDEX} in the "
                          f"byte order of NUMFORM {numform!r}{hint}")
     chanform = curve["CHANFORM"].strip().upper()
-    if chanform not in UDS_CHANNEL_FORMATS:
-        raise InputError(_record_where(path, index, "CHANFORM", UDS_CURVE_LAYOUT), chanform,
-                         "one of: " + ", ".join(UDS_CHANNEL_FORMATS))
-    if norm_text(curve["XUNITS"]) not in UDS_SECOND_UNITS:
-        raise InputError(_record_where(path, index, "XUNITS", UDS_CURVE_LAYOUT),
-                         curve["XUNITS"], "SECONDS (time in seconds)")
+    _expect(path, index, UDS_CURVE_LAYOUT, "CHANFORM", chanform, UDS_CHANNEL_FORMATS,
+            "one of: " + ", ".join(UDS_CHANNEL_FORMATS))
+    _expect(path, index, UDS_CURVE_LAYOUT, "XUNITS", curve["XUNITS"], UDS_SECOND_UNITS, "SECONDS (time in seconds)",
+            norm_text(curve["XUNITS"]))
     if chanform == "Y" and not (math.isfinite(curve["DEL"]) and curve["DEL"] > 0.0):
         raise InputError(_record_where(path, index, "DEL", UDS_CURVE_LAYOUT), curve["DEL"],
                          "a sample interval > 0 [s]")
@@ -319,14 +316,11 @@ def _read_uds_data(info: _UdsCurve) -> tuple[np.ndarray, np.ndarray]:
             tag = _tag(record)
             allowed_tags = (UDS_TAG_Y,) if info.chanform == "Y" else (UDS_TAG_Y, UDS_TAG_X)
             if block_tag is None:
-                if tag not in allowed_tags or tag in blocks:
-                    raise InputError(_record_where(info.path, index_in_file, "TAG"), tag,
-                                     " or ".join(repr(t) for t in allowed_tags
-                                                 if t not in blocks))
+                _expect(info.path, index_in_file, None, "TAG", tag, [t for t in allowed_tags if t not in blocks],
+                        " or ".join(repr(t) for t in allowed_tags if t not in blocks))
                 block_tag = tag
-            elif tag != block_tag:
-                raise InputError(_record_where(info.path, index_in_file, "TAG"), tag,
-                                 f"{block_tag!r} (record {k + 1} of {info.n_data_records})")
+            _expect(info.path, index_in_file, None, "TAG", tag, (block_tag,),
+                    f"{block_tag!r} (record {k + 1} of {info.n_data_records})")
             values.append(_uds_reals(record[UDS_TAG_BYTES:], info.numform))
         data = np.concatenate(values)[:n_points]
         bad = np.flatnonzero(~np.isfinite(data))
