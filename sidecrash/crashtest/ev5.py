@@ -203,18 +203,16 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
 
 def _check_instrumentation_row(path: Path, line_no: int, row: dict,
                                curve_line: dict[int, int]) -> None:
-    """Per-curve checks of an INSTRUMENTATION record (at load time, naming the line)."""
+    """Per-curve rules of an INSTRUMENTATION record (at load time, naming the line)."""
     number = row["CURNO"]
-    if number in curve_line:
-        raise InputError(_where(path, line_no, "INSTRUMENTATION.CURNO"), number,
-                         f"a curve number not used before (line {curve_line[number]})")
+    rules = (("CURNO", number, number not in curve_line,
+              f"a curve number not used before (line {curve_line.get(number)})"),
+             ("NLP", row["NLP"], row["NLP"] >= row["NFP"], f">= NFP ({row['NFP']})"),
+             ("DELT", row["DELT"], row["DELT"] > 0.0, "a sample interval > 0 [us]"))
+    for name, value, ok, allowed in rules:
+        if not ok:
+            raise InputError(_where(path, line_no, f"INSTRUMENTATION.{name}"), value, allowed)
     curve_line[number] = line_no
-    if row["NLP"] < row["NFP"]:
-        raise InputError(_where(path, line_no, "INSTRUMENTATION.NLP"), row["NLP"],
-                         f">= NFP ({row['NFP']})")
-    if not (row["DELT"] > 0.0):
-        raise InputError(_where(path, line_no, "INSTRUMENTATION.DELT"), row["DELT"],
-                         "a sample interval > 0 [us]")
     row["DASTAT"] = row["DASTAT"].upper()
 
 

@@ -285,6 +285,12 @@ class _Header:
     def all(self, name: str) -> list[str]:
         return [v for n, v, _ in self.entries if n.lower() == name.lower() and v is not None]
 
+    def check(self, ok: bool, name: str, value: Any, allowed: str) -> None:
+        """The one error of a header line: unless ``ok``, one InputError naming the file, the
+        line of ``name`` and ``name``."""
+        if not ok:
+            raise InputError(f"{self.path}:{self.line(name)}: {name}", value, allowed)
+
     def number(self, name: str, *, integer: bool = False, required: bool = False):
         text = self.get(name)
         where = f"{self.path}:{self.line(name) or '?'}: {name}"
@@ -472,9 +478,8 @@ def _channel_header(path: Path, code: Code, where_chn: str) -> tuple[_Header, in
     entries, first_data = parse_header(lines, path, stop_at_data=True)
     header = _Header(entries, path)
     written = header.get("Channel code")
-    if written is not None and written.strip().upper() != code.text:
-        raise InputError(f"{path}:{header.line('Channel code')}: Channel code", written,
-                         f"the code listed for it in {where_chn} ({code.text})")
+    header.check(written is None or written.strip().upper() == code.text, "Channel code", written,
+                 f"the code listed for it in {where_chn} ({code.text})")
     return header, first_data
 
 
@@ -488,28 +493,21 @@ def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
         row.update(NFP=0, NLP=0, DELT=math.nan, DASTAT="NO", CHSTAT="", YUNITS="")
         return row, 1.0
     reference = (header.get("Reference channel") or "").strip().lower()
-    if reference == "explicit":
-        raise InputError(f"{path}:{header.line('Reference channel')}: Reference channel",
-                         header.get("Reference channel"),
-                         "implicit (a time base from 'Time of first sample' and 'Sampling "
-                         "interval'; explicit time channels are not read)")
+    header.check(reference != "explicit", "Reference channel", header.get("Reference channel"),
+                 "implicit (a time base from 'Time of first sample' and 'Sampling "
+                 "interval'; explicit time channels are not read)")
     dt_s = header.number("Sampling interval", required=True)
     t0_s = header.number("Time of first sample")
     t0_s = 0.0 if t0_s is None else t0_s
-    if not dt_s > 0.0:
-        raise InputError(f"{path}:{header.line('Sampling interval')}: Sampling interval",
-                         dt_s, "a sampling interval > 0 [s]")
+    header.check(dt_s > 0.0, "Sampling interval", dt_s, "a sampling interval > 0 [s]")
     nfp = round(t0_s / dt_s)
-    if abs(t0_s - nfp * dt_s) > TIME_MATCH_FRACTION_OF_DELT * dt_s:
-        raise InputError(f"{path}:{header.line('Time of first sample')}: Time of first sample",
-                         t0_s, f"a whole number of sampling intervals ({dt_s:g} s) from t = 0")
+    header.check(abs(t0_s - nfp * dt_s) <= TIME_MATCH_FRACTION_OF_DELT * dt_s, "Time of first sample", t0_s,
+                 f"a whole number of sampling intervals ({dt_s:g} s) from t = 0")
     n_samples = header.number("Number of samples", integer=True)
     if n_samples is None:
         lines = _read_text(path).splitlines()[first_data:]
         n_samples = len([line for line in lines if line.strip()])
-    if n_samples < 1:
-        raise InputError(f"{path}:{header.line('Number of samples')}: Number of samples",
-                         n_samples, "at least 1")
+    header.check(n_samples >= 1, "Number of samples", n_samples, "at least 1")
     units, scale = _unit(header.get("Unit"))
     unfiltered = code.filter_class == UNFILTERED
     row.update(NFP=nfp, NLP=nfp + n_samples - 1, DELT=round(dt_s / S_PER_US, 6),
@@ -603,9 +601,8 @@ def read_mme(path: str | os.PathLike) -> CrashTest:
         code_text = code_text.split()[0] if code_text.split() else code_text
         listed.append((int(found.group(1)), code_text, channel_name.strip(), line_no))
     count = chn_header.number("Number of channels", integer=True)
-    if count is not None and count != len(listed):
-        raise InputError(f"{chn}:{chn_header.line('Number of channels')}: Number of channels",
-                         count, f"the number of 'Name of channel NNN' lines ({len(listed)})")
+    chn_header.check(count is None or count == len(listed), "Number of channels", count,
+                     f"the number of 'Name of channel NNN' lines ({len(listed)})")
     rows: list[dict[str, Any]] = []
     codes: dict[int, Code] = {}
     infos: dict[int, _ChannelFile] = {}
