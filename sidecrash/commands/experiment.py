@@ -220,8 +220,9 @@ def options_from_args(args: argparse.Namespace) -> MetricOptions:
     try:
         return MetricOptions(crush=crush, crash3=crash3, **values)
     except InputError as exc:
-        field = "/".join(OPTION_FLAGS.get(exc.field, (exc.field,)))
-        raise InputError(field, exc.value, exc.allowed) from None
+        given = {"crash3": [args.crash3_a, args.crash3_b], "crush": args.crush_mm}  # as typed, not as built
+        raise InputError("/".join(OPTION_FLAGS.get(exc.field, (exc.field,))), given.get(exc.field, exc.value),
+                         exc.allowed) from None
 
 
 def run(args: argparse.Namespace) -> int:

@@ -243,3 +243,75 @@ def test_real_frontal_test_is_refused(real_folder, capsys):
         kinematics.struck_car_kinematics(crashtest.read_test(real_folder))
     line = _bad_exit(["experiment", str(real_folder)], capsys)
     assert "not a side test" in line
+
+
+# =============================================================================================
+# MetricOptions: one set of options for the API, the config and the command line
+# =============================================================================================
+
+SCHEMA = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def test_schema_options_are_the_dataclass_fields():
+    import yaml
+
+    schema = yaml.safe_load(SCHEMA.read_text(encoding="utf-8"))
+    options = schema["properties"]["experiments"]["properties"]["tests"]["items"]["properties"]["options"]
+    assert set(options["properties"]) == set(metrics.OPTION_NAMES)
+    assert options["additionalProperties"] is False
+
+
+def test_command_line_has_an_option_for_every_field(capsys):
+    from sidecrash.commands import experiment as command
+
+    assert set(command.OPTION_FLAGS) == set(metrics.OPTION_NAMES)
+    with pytest.raises(SystemExit):
+        main(["experiment", "--help"])
+    text = capsys.readouterr().out
+    for flags in command.OPTION_FLAGS.values():
+        for flag in flags:
+            assert flag in text
+
+
+def test_options_object_and_keywords_give_the_same_metrics(side_test):
+    options = metrics.MetricOptions(crush=PROFILE, side="left", t_end_s=0.05)
+    by_object = metrics.metrics_from_test(side_test, options)
+    by_keywords = metrics.metrics_from_test(side_test, crush=PROFILE, side="left", t_end_s=0.05)
+    assert by_object.keys() == by_keywords.keys()
+    assert all(by_object[k] == by_keywords[k] or (by_object[k] != by_object[k] and by_keywords[k] != by_keywords[k])
+               for k in by_object)
+    # keywords given with an object replace its fields
+    replaced = metrics.metrics_from_test(side_test, options, t_end_s=None)
+    assert replaced["t_END_method"] == "max_lateral_velocity" and by_object["t_END_method"] == "given"
+
+
+def test_options_rules_are_checked_once_for_every_caller(side_test, capsys):
+    with pytest.raises(InputError) as err:
+        metrics.MetricOptions(crash3=(A_TEST, B_TEST))
+    assert err.value.field == "crash3" and "crush profile" in err.value.allowed
+    with pytest.raises(InputError) as err:
+        metrics.MetricOptions(crush="measured")
+    assert err.value.field == "crush" and "'test'" in err.value.allowed
+    with pytest.raises(InputError) as err:
+        metrics.MetricOptions.from_config({"crush": "measured"}, "experiments.tests[0].options")
+    assert err.value.field == "experiments.tests[0].options.crush"
+    line = _bad_exit(["experiment", str(side_test), "--crash3-A", "1", "--crash3-B", "2"], capsys)
+    assert "--crash3-A/--crash3-B: got [1.0, 2.0]" in line and "crush profile" in line
+
+
+def test_options_from_config_build_the_objects():
+    options = metrics.MetricOptions.from_config(
+        {"crush": {"crush_mm": [100, 200, 100], "width_m": 1.2}, "crash3": {"A_N_per_m": A_TEST, "B_N_per_m2": B_TEST},
+         "seat": 1}, "experiments.tests[0].options")
+    assert options.crush == CrushProfile((0.1, 0.2, 0.1), 1.2, 0.0, "experiments config")
+    assert options.crash3 == Crash3Coefficients(A_TEST, B_TEST)
+    assert options.given(["seat"]) == {"seat": 1}
+    with pytest.raises(InputError) as err:
+        metrics.MetricOptions.from_config({"params": "no-such-set"}, "where")
+    assert err.value.field == "where.params"
+
+
+def test_cli_kinematics_channels_and_assume_es2re(side_test, capsys):
+    curve = kinematics.struck_car_kinematics(crashtest.read_test(side_test)).curves[0]
+    assert main(["experiment", str(side_test), "--kinematics-channels", str(curve), "--assume-es2re"]) == 0
+    assert f"curve {curve}" in capsys.readouterr().out
