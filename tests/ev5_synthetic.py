@@ -119,9 +119,18 @@ def write_synthetic_ev5(folder: Path, *, tstcfn: str = "VTV") -> Path:
                "INSCOM": name}
         lines.append(_record(row, model.INSTRUMENTATION_FIELDS))
         if values is not None:
-            text = "".join(f"{ti:.6f}\t{vi:.6f}\n" for ti, vi in zip(t, values))
-            (folder / f"v{SYNTH_TEST_NO}.{curve:03d}").write_text(text)
-    lines.append("----- END -----")
-    ev5 = folder / f"v{SYNTH_TEST_NO}.EV5"
-    ev5.write_text("\n".join(lines) + "\n")
+            write_signal(folder, SYNTH_TEST_NO, curve, t, values)
+    return finish_ev5(folder, SYNTH_TEST_NO, lines)
+
+
+def write_signal(folder: Path, test_no: int, curve: int, t_s, values) -> None:
+    """A two-column signal file ``v<test>.<curve>`` (time [s], value), as NHTSA writes them."""
+    text = "".join(f"{ti:.6f}\t{vi:.6f}\n" for ti, vi in zip(t_s, values))
+    (folder / f"v{test_no}.{curve:03d}").write_text(text)
+
+
+def finish_ev5(folder: Path, test_no: int, lines: list[str]) -> Path:
+    """End the records with the END marker and write ``v<test>.EV5``; returns its path."""
+    ev5 = folder / f"v{test_no}.EV5"
+    ev5.write_text("\n".join([*lines, "----- END -----"]) + "\n")
     return ev5

@@ -20,6 +20,8 @@ import numpy as np
 from sidecrash.crashtest import model
 from sidecrash.units import G_ACCEL_m_s2, J_PER_KJ
 
+from ev5_synthetic import finish_ev5, write_signal
+
 
 SYNTH_TEST_NO = 99101
 SYNTH_COMMENT = (f"# Source: SYNTHETIC fixture for sidecrash experiment tests, NOT NHTSA data"
@@ -155,12 +157,8 @@ def write_side_test(folder: Path, *, tstcfn: str = "ITV", curves: list[tuple] | 
                               "INIVEL": 0.0, "NFP": NFP, "NLP": NLP, "DELT": DELT_US,
                               "DASTAT": dastat, "CHSTAT": chstat, "INSCOM": name},
                              model.INSTRUMENTATION_FIELDS))
-        text = "".join(f"{ti:.6f}\t{vi:.6f}\n" for ti, vi in zip(t, values))
-        (folder / f"v{SYNTH_TEST_NO}.{number:03d}").write_text(text)
-    lines.append("----- END -----")
-    ev5 = folder / f"v{SYNTH_TEST_NO}.EV5"
-    ev5.write_text("\n".join(lines) + "\n")
-    return ev5
+        write_signal(folder, SYNTH_TEST_NO, number, t, values)
+    return finish_ev5(folder, SYNTH_TEST_NO, lines)
 
 
 def expected_delta_v_m_s(amplitude_g: float = LAT_G) -> float:

@@ -137,9 +137,9 @@ def rib_deflection_mm(test: CrashTest, seat: Any, *, vehicle: int | None = None,
     Parameters
     ----------
     test : CrashTest
-        The test.
+        The side test.
     seat : str or int
-        Occupant seat code (``"01"`` driver).
+        Seat code of the dummy (``"01"`` driver).
     vehicle : int, optional
         VEHNO (default :meth:`CrashTest.struck_vehicle_no`).
     side : {"left", "right"}, optional
