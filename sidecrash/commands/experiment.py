@@ -204,10 +204,13 @@ def options_from_args(args: argparse.Namespace) -> MetricOptions:
     :class:`~sidecrash.crashtest.MetricOptions`; only what is particular to the command line
     (two flags for one value) is checked here.
     """
-    if (args.crash3_a is None) != (args.crash3_b is None):
-        raise InputError("--crash3-A/--crash3-B", [args.crash3_a, args.crash3_b], "both coefficients or neither")
-    if args.crush_from_test and (args.crush_mm is not None or args.crush_width_m is not None):
-        raise InputError("--crush-mm/--crush-from-test", args.crush_mm, "one of the two")
+    pairs = (((args.crash3_a is None) != (args.crash3_b is None), "--crash3-A/--crash3-B",
+              [args.crash3_a, args.crash3_b], "both coefficients or neither"),
+             (args.crush_from_test and (args.crush_mm is not None or args.crush_width_m is not None),
+              "--crush-mm/--crush-from-test", args.crush_mm, "one of the two"))
+    for wrong, flags, value, allowed in pairs:  # two options for one MetricOptions field
+        if wrong:
+            raise InputError(flags, value, allowed)
     crush = "test" if args.crush_from_test else None
     if args.crush_mm is not None or args.crush_width_m is not None:
         depths = parse_crush_mm(args.crush_mm) if args.crush_mm is not None else None

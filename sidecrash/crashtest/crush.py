@@ -38,7 +38,6 @@ configured or command-line crush profile and coefficients into their objects.
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -443,13 +442,10 @@ def crush_from_test(test: CrashTest, vehicle: int,
     row = vehicle_row(test, vehicle)
     names = [f"DPD{i}" for i in range(1, N_NHTSA_CRUSH + 1)]
     for name in [*names, "LENCNT"]:
-        value = row[name]
-        number = isinstance(value, (int, float, np.floating)) and math.isfinite(value)
-        if not (number and (value > 0 if name == "LENCNT" else value >= 0)):
-            raise InputError(f"{test.source}: VEHICLE[VEHNO={vehicle}].{name}", value,
-                             "a damage width > 0 [mm]" if number and name == "LENCNT" else
-                             "a crush depth / contact length >= 0 [mm] (crush='test' reads DPD1..DPD6 and LENCNT)")
-    width_m = float(row["LENCNT"]) * M_PER_MM
+        finite(f"{test.source}: VEHICLE[VEHNO={vehicle}].{name}", row[name], minimum=0.0,
+               allowed="a crush depth / contact length >= 0 [mm] (crush='test' reads DPD1..DPD6 and LENCNT)")
+    width_m = finite(f"{test.source}: VEHICLE[VEHNO={vehicle}].LENCNT", row["LENCNT"], minimum=0.0, exclusive=True,
+                     allowed="a damage width > 0 [mm]") * M_PER_MM
     profile = CrushProfile.from_mm([row[n] for n in names], width_m, centre_u_m,
                                    source=f"NHTSA VEHICLE record of vehicle {vehicle}: "
                                           "DPD1..DPD6 over LENCNT")

@@ -37,7 +37,6 @@ channel and the file.
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -131,11 +130,8 @@ def require_side_test(test: CrashTest) -> int:
 
 def struck_mass_kg(test: CrashTest, vehicle: int) -> float:
     """Test mass VEHTWT of vehicle ``vehicle`` [kg] (> 0)."""
-    mass = vehicle_row(test, vehicle)["VEHTWT"]
-    if not (isinstance(mass, (int, float, np.floating)) and math.isfinite(mass) and mass > 0):
-        raise InputError(f"{test.source}: VEHICLE[VEHNO={vehicle}].VEHTWT", mass,
-                         "the test mass of the struck vehicle, a number > 0 [kg]")
-    return float(mass)
+    return finite(f"{test.source}: VEHICLE[VEHNO={vehicle}].VEHTWT", vehicle_row(test, vehicle)["VEHTWT"],
+                  minimum=0.0, exclusive=True, allowed="the test mass of the struck vehicle, a number > 0 [kg]")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -203,10 +199,8 @@ class StruckKinematics:
             ``t_s`` outside the integrated record.
         """
         lo, hi = float(self.t_s[0]), float(self.t_s[-1])
-        t = finite("t_end_s", t_s, unit="s")
-        if not lo <= t <= hi:
-            raise InputError("t_end_s", t_s, f"a time within the integrated record "
-                                             f"[{lo:g}, {hi:g}] s")
+        t = finite("t_end_s", t_s, minimum=lo, maximum=hi, allowed=f"a time within the integrated record "
+                                                                     f"[{lo:g}, {hi:g}] s")
         return abs(float(np.interp(t, self.t_s, self.v_lat_m_s)))
 
 

@@ -328,20 +328,24 @@ def seat_code(seat: Any) -> str:
 
 
 def finite(field_name: str, value: Any, *, minimum: float | None = None,
-           exclusive: bool = False, maximum: float | None = None, unit: str = "") -> float:
+           exclusive: bool = False, maximum: float | None = None, unit: str = "",
+           allowed: str | None = None) -> float:
     """``value`` as a finite float within the bounds, or one :class:`InputError` naming
     ``field_name``, the value and the range (booleans and None are not numbers).
 
-    ``exclusive`` makes the lower bound strict; the upper bound is inclusive.  This is the one
-    range check of the crash-test modules (crush depths [m], widths [m], masses [kg], times [s]).
+    ``exclusive`` makes the lower bound strict; the upper bound is inclusive; ``allowed``
+    replaces the generated text of what is allowed (to say what the number is).  This is the
+    one range check of the crash-test modules (crush depths [m], widths [m], masses [kg],
+    times [s]).
     """
     bounds = []
     if minimum is not None:
         bounds.append(f"{'>' if exclusive else '>='} {minimum:g}")
     if maximum is not None:
         bounds.append(f"<= {maximum:g}")
-    allowed = "a finite number" + (" " + " and ".join(bounds) if bounds else "") + (
-        f" [{unit}]" if unit else "")
+    if allowed is None:
+        allowed = "a finite number" + (" " + " and ".join(bounds) if bounds else "") + (
+            f" [{unit}]" if unit else "")
     x = math.nan
     if not isinstance(value, (bool, np.bool_)) and value is not None:
         try:

@@ -56,11 +56,11 @@ def read_test(path) -> CrashTest:
         uds = [p for p in entries if p.suffix.lower() == UDS_SUFFIX]
         if uds:
             return read_uds(uds, target)
-        raise InputError(f"{target}", "no .EV5 or .uds file",
-                         "a folder with v<test>.EV5 (EV5 ASCII X-Y) or UDS-1992 *.uds files")
-    if target.suffix.lower() == EV5_SUFFIX:
+        found = ("no .EV5 or .uds file", "a folder with v<test>.EV5 (EV5 ASCII X-Y) or UDS-1992 *.uds files")
+    elif target.suffix.lower() == EV5_SUFFIX:
         return read_ev5(target)
-    if is_uds_file(target):
+    elif is_uds_file(target):
         return read_uds([target], target)
-    raise InputError(f"{target}", "unrecognised file",
-                     "a v<test>.EV5 file, a UDS-1992 file or a folder of them")
+    else:
+        found = ("unrecognised file", "a v<test>.EV5 file, a UDS-1992 file or a folder of them")
+    raise InputError(f"{target}", *found)
