@@ -123,14 +123,16 @@ def read_ascii(path: Path, allowed: str) -> str:
     binary; it is refused here, by name, instead of being split into meaningless lines.
     """
     try:
-        raw = path.read_bytes()
+        raw, problem = path.read_bytes(), None
     except OSError as exc:
-        raise InputError(str(path), type(exc).__name__, allowed) from None
+        raw, problem = b"", (type(exc).__name__, allowed)
     nul = raw.find(b"\x00")
     if nul >= 0:
         kind = "UTF-16/UTF-32 text" if raw.startswith(_WIDE_TEXT_BOMS) or raw[1:2] == b"\x00" else "binary data"
-        raise InputError(str(path), f"{kind} (NUL byte at offset {nul})",
-                         f"{allowed}: 8-bit ASCII text as NHTSA distributes it (re-save it as ASCII)")
+        problem = (f"{kind} (NUL byte at offset {nul})",
+                   f"{allowed}: 8-bit ASCII text as NHTSA distributes it (re-save it as ASCII)")
+    if problem is not None:
+        raise InputError(str(path), *problem)
     return raw.decode("latin-1")
 
 

@@ -147,12 +147,15 @@ def _entry(k: int, item: Mapping[str, Any], config: Mapping[str, Any], cwd: str 
         return ExperimentEntry(k, kind, f"{number} ({fmt})", folder, options, number, fmt)
     path = item[kind]
     resolved = _resolve_path(path, cwd)
-    if kind == "nhtsa" and not resolved.exists():
-        raise InputError(f"{name}.nhtsa", path, f"an existing NHTSA download (folder, .EV5 or UDS file); "
-                                                f"{resolved} does not exist")
-    if kind == "table" and not (resolved.is_file() and resolved.suffix.lower() in TABLE_SUFFIXES):
-        raise InputError(f"{name}.table", path, "a file ending in " + ", ".join(TABLE_SUFFIXES) if resolved.is_file()
-                         else f"an existing metrics table (.csv, .yaml, .yml); {resolved} is not a file")
+    if kind == "nhtsa":
+        problem = None if resolved.exists() else (f"an existing NHTSA download (folder, .EV5 or UDS file); "
+                                                  f"{resolved} does not exist")
+    elif not resolved.is_file():
+        problem = f"an existing metrics table (.csv, .yaml, .yml); {resolved} is not a file"
+    else:
+        problem = None if resolved.suffix.lower() in TABLE_SUFFIXES else "a file ending in " + ", ".join(TABLE_SUFFIXES)
+    if problem is not None:
+        raise InputError(f"{name}.{kind}", path, problem)
     if kind == "table" and read_tables:
         with named_errors(f"{name}.table", ": "):
             metrics_table(resolved)
