@@ -1,4 +1,4 @@
-"""Tests of sidecrash.fetch and ``sidecrash fetch``: NHTSA tests by number.
+"""Tests of sidecrash.crashtest.fetch and ``sidecrash fetch``: NHTSA tests by number.
 
 Every download comes from a loopback HTTP server (stdlib ``http.server`` in a thread, bound to
 127.0.0.1 only, at most :data:`MAX_REQUESTS` requests, :data:`TIMEOUT_S` per connection)

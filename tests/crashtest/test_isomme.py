@@ -1,4 +1,4 @@
-"""Tests of sidecrash.isomme: the ISO-MME reader gives the EV5 reader's test model.
+"""Tests of sidecrash.crashtest.isomme: the ISO-MME reader gives the EV5 reader's test model.
 
 One SYNTHETIC side test (:mod:`nhtsa_synthetic`, test 99146, not NHTSA data) is written in the
 EV5 ASCII X-Y layout and in the ISO-MME layout (``.mme``, ``Channel/.chn``, ``Channel/.NNN``)
