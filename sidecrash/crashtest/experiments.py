@@ -74,6 +74,10 @@ NHTSA_KINDS = ("nhtsa", "nhtsa_test")
 #: Bundle format of an ``nhtsa_test`` entry without ``format``.
 DEFAULT_TEST_FORMAT = "ev5"
 
+#: Keys of an entry that only some kinds take, and what is allowed.
+ONLY_WITH = {"format": "only with nhtsa_test (a path's format follows from its files)",
+             "options": "no options for a table entry (the metrics are already derived)"}
+
 #: Leading columns of the experiments table: the row number, the config entry and the row
 #: within it, the input kind and path (as configured), status, error and provenance.
 EXPERIMENT_COLUMNS = ("experiment", "entry", "row", "input_kind", "input_path", STATUS_COLUMN, ERROR_COLUMN, "source")
@@ -127,11 +131,10 @@ def _entry(k: int, item: Mapping[str, Any], config: Mapping[str, Any], cwd: str 
                                            "file), nhtsa_test (an NHTSA test number, read from the cache) or "
                                            "table (a CSV/YAML table of derived metrics with a source column)")
     kind = kinds[0]
-    if ("format" in item and kind != "nhtsa_test") or ("options" in item and kind == "table"):
-        key = "format" if "format" in item and kind != "nhtsa_test" else "options"
-        raise InputError(f"{name}.{key}", item[key], {
-            "format": "only with nhtsa_test (a path's format follows from its files)",
-            "options": "no options for a table entry (the metrics are already derived)"}[key])
+    misplaced = ("format" if "format" in item and kind != "nhtsa_test"
+                 else "options" if kind == "table" and item.get("options") else None)
+    if misplaced is not None:
+        raise InputError(f"{name}.{misplaced}", item[misplaced], ONLY_WITH[misplaced])
     options = {}
     if kind != "table":
         raw = item.get("options") or {}
