@@ -19,17 +19,17 @@ import pandas as pd
 import pytest
 
 import sidecrash
-from sidecrash import limits, studyconfig, yamlio
+from sidecrash import crashtest, limits, studyconfig, yamlio
 from sidecrash.cli import main
 from sidecrash.errors import EXIT_BAD_INPUT, InputError
 from sidecrash.columns import STATUS_FAILED
 from sidecrash.simulation import build_model
-from sidecrash.study.experiments import write_experiments
+from sidecrash.crashtest import write_experiments
 from sidecrash.study.gather import DAMAGED_FOLDER, checksum_path, damaged_chunks, read_chunk, write_simulations
 from sidecrash.study.grid import DEFAULT_STUDY, build_grid, chunk_label, n_chunks, write_grid
 from sidecrash.study.runner import run_chunk, write_chunk
 
-from test_experiment import write_side_test
+from side_test_synthetic import write_side_test
 
 ROOT = Path(__file__).resolve().parents[1]
 CI_CONFIG = ROOT / "config" / "ci.yaml"
@@ -505,12 +505,10 @@ def test_case_13_relative_risk_curves_resolve_against_the_scenario_file(tmp_path
 
 
 def test_case_13_utf16_channel_file_is_named_as_such(tmp_path):
-    from sidecrash import nhtsa
-
     ev5 = write_side_test(tmp_path / "t")
     channel = sorted(ev5.parent.glob("v*.0*"))[0]
     channel.write_bytes(channel.read_text().encode("utf-16"))
-    test = nhtsa.read_test(ev5.parent)
+    test = crashtest.read_test(ev5.parent)
     with pytest.raises(InputError) as exc:
         test.channel(int(channel.suffix[1:]))
     assert "UTF-16" in str(exc.value) and "lines" not in str(exc.value)
@@ -779,7 +777,7 @@ def _replace_line(ev5: Path, old: str, new: str) -> None:
 
 #: Curve number of the struck car's lateral CG acceleration in the SYNTHETIC test (head 1-3,
 #: ribs 4-6, CG Y 7): without it no kinematics, so its damage is fatal (a damaged head or rib
-#: channel is skipped with a note in the metrics, by design of sidecrash.experiment).
+#: channel is skipped with a note in the metrics, by design of sidecrash.crashtest.metrics).
 KINEMATICS_CURVE = 7
 
 

@@ -35,7 +35,7 @@ from sidecrash import animation, literature, plotting, provenance, reporting
 from sidecrash.analysis import delta_v, riskfit
 from sidecrash.analysis.energy_balance import ENERGY_BALANCE_COLUMNS
 from sidecrash.columns import STATUS_OK
-from sidecrash.study.experiments import EXPERIMENT_METRICS
+from sidecrash.crashtest import EXPERIMENT_METRICS
 from sidecrash.study.gather import DAMAGED_FOLDER
 from sidecrash.study.grid import INPUT_COLUMNS
 

@@ -1,6 +1,6 @@
 """Crash tests against the model at the same side impact energy: the paper's Table 5.
 
-For every crash test of the experiments table (:mod:`sidecrash.study.experiments`) the test's
+For every crash test of the experiments table (:mod:`sidecrash.crashtest.experiments`) the test's
 energy balance (eq. 2: E_SI = E_KB* + W_DB) is set beside the model's at the same E_SI,
 interpolated over the study's scenarios of the test's struck-car mass class
 (``results/energy_balance_comparison.csv``). Energies in kJ, masses in kg.
@@ -61,7 +61,7 @@ def energy_balance_comparison(simulations: pd.DataFrame, experiments: pd.DataFra
         The study table (``status``, ``struck_mass_kg``, ``E_SI_kJ``, ``E_KB0_kJ``,
         ``E_KB_END_kJ``, ``W_DB_kJ``, ``W_DA_kJ``).
     experiments : pandas.DataFrame
-        From :func:`sidecrash.study.experiments.experiments_table`.
+        From :func:`sidecrash.crashtest.experiments_table`.
     mass_class_tolerance_kg : float
         Largest difference between a test's struck mass and the study's struck mass of its
         class [kg]; a test without a struck mass takes the study's only struck mass.

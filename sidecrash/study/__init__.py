@@ -11,8 +11,8 @@
     ``simulations.parquet``; the time-history dataset read back.
 :mod:`~sidecrash.study.example`
     The example collision of the paper's Figs. 12b-16.
-:mod:`~sidecrash.study.experiments`
-    Crash tests beside the model (the ``experiments`` section).
 
-The fits and tables made from the study's results live in :mod:`sidecrash.analysis`.
+The crash tests beside the model (the ``experiments`` section) live in
+:mod:`sidecrash.crashtest.experiments`, the fits and tables made from the study's results in
+:mod:`sidecrash.analysis`.
 """

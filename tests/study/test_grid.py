@@ -17,7 +17,7 @@ from sidecrash.analysis import delta_v, riskfit
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
 from sidecrash.scenario import Scenario
-from sidecrash.study import experiments
+from sidecrash import crashtest
 from sidecrash.study.grid import (AXIS_COLUMNS, DEFAULT_STUDY, GRID_FILE_VERSION, ID_HEX_DIGITS, INPUT_COLUMNS,
                                   build_grid, chunk_label, n_chunks, read_grid, scenario_id, write_grid)
 from sidecrash.units import J_PER_KJ, KMH_TO_M_S
@@ -167,7 +167,7 @@ def _schema():
 
 @pytest.mark.parametrize("section, defaults", [
     ("study", DEFAULT_STUDY), ("fit", riskfit.DEFAULT_FIT), ("delta_v", delta_v.DEFAULT_DELTA_V),
-    ("experiments", experiments.DEFAULT_EXPERIMENTS), ("plots", plotting.DEFAULT_PLOTS), ("output", paths.DEFAULT_OUTPUT),
+    ("experiments", crashtest.DEFAULT_EXPERIMENTS), ("plots", plotting.DEFAULT_PLOTS), ("output", paths.DEFAULT_OUTPUT),
 ])
 def test_schema_defaults_are_the_library_defaults(section, defaults):
     properties = _schema()["properties"][section]["properties"]
@@ -187,7 +187,7 @@ def test_config_files_are_valid_complete_and_build(path):
     grid = build_grid(config["study"])
     riskfit.check_config(config["fit"])
     delta_v.check_config(config["delta_v"])
-    assert experiments.check_experiments(config["experiments"], cwd=ROOT) == []  # no crash tests by default
+    assert crashtest.check_experiments(config["experiments"], cwd=ROOT) == []  # no crash tests by default
     marks = literature.check_config(config["plots"]["reference_points"])
     # The bundled marks cite the paper's refs. [22] and [28] (its sect. 4).
     assert {p.reference for p in marks.points} == {22, 28}

@@ -1,4 +1,4 @@
-"""Snakemake script of rule experiments: derive the crash tests' metrics (sidecrash.study.experiments).
+"""Snakemake script of rule experiments: derive the crash tests' metrics (sidecrash.crashtest.experiments).
 
 A test that cannot be derived stops the rule (one message naming it), unless the config says
 experiments.allow_failed_tests: true; then it is recorded (status, error) in the table.
@@ -6,7 +6,7 @@ experiments.allow_failed_tests: true; then it is recorded (status, error) in the
 import logging
 
 from sidecrash import provenance
-from sidecrash.study import experiments
+from sidecrash.crashtest import experiments
 from sidecrash.errors import one_line_errors
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")

@@ -1,11 +1,12 @@
 """Reader for ISO-MME crash tests (ISO TS 13499), as NHTSA ships them in its ``ISO`` bundles.
 
-The result is the same :class:`sidecrash.nhtsa.CrashTest` that the EV5 and UDS-1992 readers
+The result is the same :class:`sidecrash.CrashTest` that the EV5 and UDS-1992 readers
 return: the NHTSA tables and channel model, so every side-impact helper
-(:func:`~sidecrash.nhtsa.head_resultant_g`, :func:`~sidecrash.nhtsa.rib_deflection_mm`,
-:func:`sidecrash.experiment.metrics_from_test`) works on it unchanged.
+(:func:`~sidecrash.crashtest.channels.head_resultant_g`,
+:func:`~sidecrash.crashtest.channels.rib_deflection_mm`,
+:func:`sidecrash.crashtest.metrics.metrics_from_test`) works on it unchanged.
 
-Layout (``../shared/reference/crash-test-data-formats.md`` sect. 3.2, [S7] pyisomme
+Layout (reference ``CrashTestFormats`` sect. 3.2, [S7] pyisomme (key ``pyisomme``)
 ``parsing.py``, ``isomme.py`` and ``tests/test.py``; NHTSA zips unpack as ``<test>/<test>.mme``,
 ``<test>/Channel/<test>.chn``, ``<test>/Channel/<test>.001`` ...):
 
@@ -47,7 +48,7 @@ instrumentation fields as follows (:func:`nhtsa_fields`):
   listed without a file -> ``NO``.
 * NFP = round(t0 / dt), NLP = NFP + n - 1, DELT = dt [us]: the time base must be a whole
   number of sampling intervals from t = 0 (as in EV5), within
-  :data:`sidecrash.nhtsa.TIME_MATCH_FRACTION_OF_DELT` of one interval.
+  :data:`sidecrash.TIME_MATCH_FRACTION_OF_DELT` of one interval.
 
 Only implicit time channels are read (``Reference channel : implicit``, or no reference
 channel with a first-sample time and interval); an explicit reference channel is refused with
@@ -66,9 +67,10 @@ from typing import Any
 
 import numpy as np
 
-from . import nhtsa
-from .units import G_ACCEL_m_s2
-from .errors import InputError
+from ..errors import InputError
+from ..units import G_ACCEL_m_s2
+from .model import (INSTRUMENTATION_FIELDS, OCCUPANT_FIELDS, S_PER_US, TABLE_BY_SECTION, TEST_FIELDS,
+                    TIME_MATCH_FRACTION_OF_DELT, VEHICLE_FIELDS, CrashTest, frame)
 
 __all__ = [
     "FORMAT",
@@ -99,7 +101,6 @@ _CHANNEL_NAME_RE = re.compile(r"^name of channel\s+(\d+)$", re.IGNORECASE)
 _MME_SUFFIX, _CHN_SUFFIX, _CHANNEL_FOLDER = ".mme", ".chn", "channel"
 
 #: Seconds per microsecond [s/us].
-S_PER_US = nhtsa.S_PER_US
 
 #: Metres per second to kilometres per hour [km/h per m/s].
 KMH_PER_M_S = 3.6
@@ -155,7 +156,7 @@ ATTACHMENTS = MappingProxyType({
 #: Dummy types of fine location 3 (ISO TS 13499 code list, via pyisomme channel_codes.xml):
 #: a channel with one of them is a dummy channel (local axes); its seat gets an OCCUPANT row
 #: with OCCTYP = the code (``ER`` and ``E2`` are recognised as ES-2re by
-#: :func:`sidecrash.nhtsa.is_es2re`).
+#: :func:`sidecrash.crashtest.model.is_es2re`).
 DUMMY_TYPES = MappingProxyType({
     "E1": "EuroSID-1", "E2": "ES-2", "ER": "ES-2re (ES-2 with rib extension)",
     "BS": "BioSID", "S2": "SID-IIs", "SH": "SID-H3", "SI": "US SID", "WS": "WorldSID 50th",
@@ -208,9 +209,18 @@ _BARRIER_WORDS = ("BARRIER", "POLE", "WALL")
 # ---------------------------------------------------------------------------------------------
 
 
-def _read_text(path: Path) -> str:
+def _read_text(path: Path, head_only: bool = False) -> str:
+    """The text of an ISO-MME file (UTF-8, else ISO-8859-1); ``head_only``: only up to the first
+    value line of a channel file (read in blocks, not the whole file)."""
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as handle:
+            raw = handle.read(_HEAD_BYTES if head_only else -1)
+            while head_only and raw and not any(b":" not in line and line.strip()
+                                                for line in raw.split(b"\n")[:-1]):
+                more = handle.read(_HEAD_BYTES)
+                if not more:
+                    break
+                raw += more
     except OSError as exc:
         raise InputError(str(path), type(exc).__name__, "a readable ISO-MME file") from None
     try:
@@ -275,6 +285,12 @@ class _Header:
     def all(self, name: str) -> list[str]:
         return [v for n, v, _ in self.entries if n.lower() == name.lower() and v is not None]
 
+    def check(self, ok: bool, name: str, value: Any, allowed: str) -> None:
+        """The one error of a header line: unless ``ok``, one InputError naming the file, the
+        line of ``name`` and ``name``."""
+        if not ok:
+            raise InputError(f"{self.path}:{self.line(name)}: {name}", value, allowed)
+
     def number(self, name: str, *, integer: bool = False, required: bool = False):
         text = self.get(name)
         where = f"{self.path}:{self.line(name) or '?'}: {name}"
@@ -285,9 +301,10 @@ class _Header:
         try:
             value = float(text)
         except ValueError:
-            raise InputError(where, text, "an integer" if integer else "a number") from None
-        if not math.isfinite(value) or (integer and value != int(value)):
-            raise InputError(where, text, "an integer" if integer else "a finite number")
+            value = None
+        if value is None or not math.isfinite(value) or (integer and value != int(value)):
+            raise InputError(where, text, "an integer" if integer else "a number" if value is None
+                             else "a finite number")
         return int(value) if integer else value
 
 
@@ -380,7 +397,7 @@ def _test_number(mme: Path, header: _Header) -> int:
 
 
 def _test_row(header: _Header, n_channels: int) -> dict[str, Any]:
-    row: dict[str, Any] = {name: "" for name in nhtsa.TEST_FIELDS}
+    row: dict[str, Any] = {name: "" for name in TEST_FIELDS}
     kind = header.get("Type of the test") or ""
     row.update(VERNO=header.get("Data format edition number") or "",
                TITLE=header.get("Title") or "", TSTDAT=header.get("Date of the test") or "",
@@ -406,7 +423,7 @@ def _objects(header: _Header) -> tuple[list[dict], list[dict]]:
         if found:
             numbers.add(int(found.group(1)))
     vehicles, barriers = [], []
-    real = nhtsa._TABLE_BY_SECTION["VEHICLE"].real
+    real = TABLE_BY_SECTION["VEHICLE"].real
     for number in sorted(numbers):
         name = header.get(f"Name of test object {number}") or ""
         mass = header.number(f"Mass test object {number}")
@@ -415,7 +432,7 @@ def _objects(header: _Header) -> tuple[list[dict], list[dict]]:
                              "BARDIA": math.nan, "BARCOM": name})
             continue
         speed = header.number(f"Velocity test object {number}")
-        row: dict[str, Any] = {field: "" for field in nhtsa.VEHICLE_FIELDS}
+        row: dict[str, Any] = {field: "" for field in VEHICLE_FIELDS}
         row.update({field: math.nan for field in real})
         row.update(VEHNO=number, YEAR=None, VEHTWT=_or_nan(mass),
                    CURBWT=_or_nan(header.number(f"Mass curb object {number}")),
@@ -432,10 +449,10 @@ def _occupants(rows: list[dict], codes: Mapping[int, Code]) -> list[dict]:
         code = codes[row["CURNO"]]
         if code.fine_3 in DUMMY_TYPES and row["SENLOC"] != "NA":
             seen.setdefault((row["VEHNO"], row["SENLOC"]), code.fine_3)
-    real = nhtsa._TABLE_BY_SECTION["OCCUPANT"].real
+    real = TABLE_BY_SECTION["OCCUPANT"].real
     occupants = []
     for (vehicle, seat), dummy in sorted(seen.items()):
-        row: dict[str, Any] = {field: "" for field in nhtsa.OCCUPANT_FIELDS}
+        row: dict[str, Any] = {field: "" for field in OCCUPANT_FIELDS}
         row.update({field: math.nan for field in real})
         row.update(VEHNO=vehicle, OCCLOC=seat, OCCTYP=dummy, DUMDSC=DUMMY_TYPES[dummy])
         occupants.append(row)
@@ -453,22 +470,7 @@ class _ChannelFile:
 
 def _head_lines(path: Path) -> list[str]:
     """The lines of a channel file up to its first value (read in blocks, not the whole file)."""
-    try:
-        with path.open("rb") as handle:
-            raw = handle.read(_HEAD_BYTES)
-            while raw and not any(b":" not in line and line.strip()
-                                  for line in raw.split(b"\n")[:-1]):
-                more = handle.read(_HEAD_BYTES)
-                if not more:
-                    break
-                raw += more
-    except OSError as exc:
-        raise InputError(str(path), type(exc).__name__, "a readable ISO-MME file") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        text = raw.decode("latin-1")
-    return text.splitlines()
+    return _read_text(path, head_only=True).splitlines()
 
 
 def _channel_header(path: Path, code: Code, where_chn: str) -> tuple[_Header, int]:
@@ -476,15 +478,14 @@ def _channel_header(path: Path, code: Code, where_chn: str) -> tuple[_Header, in
     entries, first_data = parse_header(lines, path, stop_at_data=True)
     header = _Header(entries, path)
     written = header.get("Channel code")
-    if written is not None and written.strip().upper() != code.text:
-        raise InputError(f"{path}:{header.line('Channel code')}: Channel code", written,
-                         f"the code listed for it in {where_chn} ({code.text})")
+    header.check(written is None or written.strip().upper() == code.text, "Channel code", written,
+                 f"the code listed for it in {where_chn} ({code.text})")
     return header, first_data
 
 
 def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
                     first_data: int, path: Path | None) -> tuple[dict[str, Any], float]:
-    row: dict[str, Any] = {field: "" for field in nhtsa.INSTRUMENTATION_FIELDS}
+    row: dict[str, Any] = {field: "" for field in INSTRUMENTATION_FIELDS}
     row.update(nhtsa_fields(code))
     row.update(CURNO=number, XUNITS="SEC", PREFIL=math.nan, INSRAT=math.nan, CHLMAX=math.nan,
                INIVEL=math.nan, INSCOM=name, ISO_CODE=code.text, ISO_UNIT="")
@@ -492,28 +493,21 @@ def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
         row.update(NFP=0, NLP=0, DELT=math.nan, DASTAT="NO", CHSTAT="", YUNITS="")
         return row, 1.0
     reference = (header.get("Reference channel") or "").strip().lower()
-    if reference == "explicit":
-        raise InputError(f"{path}:{header.line('Reference channel')}: Reference channel",
-                         header.get("Reference channel"),
-                         "implicit (a time base from 'Time of first sample' and 'Sampling "
-                         "interval'; explicit time channels are not read)")
+    header.check(reference != "explicit", "Reference channel", header.get("Reference channel"),
+                 "implicit (a time base from 'Time of first sample' and 'Sampling "
+                 "interval'; explicit time channels are not read)")
     dt_s = header.number("Sampling interval", required=True)
     t0_s = header.number("Time of first sample")
     t0_s = 0.0 if t0_s is None else t0_s
-    if not dt_s > 0.0:
-        raise InputError(f"{path}:{header.line('Sampling interval')}: Sampling interval",
-                         dt_s, "a sampling interval > 0 [s]")
+    header.check(dt_s > 0.0, "Sampling interval", dt_s, "a sampling interval > 0 [s]")
     nfp = round(t0_s / dt_s)
-    if abs(t0_s - nfp * dt_s) > nhtsa.TIME_MATCH_FRACTION_OF_DELT * dt_s:
-        raise InputError(f"{path}:{header.line('Time of first sample')}: Time of first sample",
-                         t0_s, f"a whole number of sampling intervals ({dt_s:g} s) from t = 0")
+    header.check(abs(t0_s - nfp * dt_s) <= TIME_MATCH_FRACTION_OF_DELT * dt_s, "Time of first sample", t0_s,
+                 f"a whole number of sampling intervals ({dt_s:g} s) from t = 0")
     n_samples = header.number("Number of samples", integer=True)
     if n_samples is None:
         lines = _read_text(path).splitlines()[first_data:]
         n_samples = len([line for line in lines if line.strip()])
-    if n_samples < 1:
-        raise InputError(f"{path}:{header.line('Number of samples')}: Number of samples",
-                         n_samples, "at least 1")
+    header.check(n_samples >= 1, "Number of samples", n_samples, "at least 1")
     units, scale = _unit(header.get("Unit"))
     unfiltered = code.filter_class == UNFILTERED
     row.update(NFP=nfp, NLP=nfp + n_samples - 1, DELT=round(dt_s / S_PER_US, 6),
@@ -559,7 +553,7 @@ def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray
 # ---------------------------------------------------------------------------------------------
 
 
-def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
+def read_mme(path: str | os.PathLike) -> CrashTest:
     """Read one ISO-MME test into the NHTSA test model.
 
     Parameters
@@ -569,7 +563,7 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
 
     Returns
     -------
-    sidecrash.nhtsa.CrashTest
+    sidecrash.CrashTest
         ``format`` ``"ISO-MME"``; tables with the NHTSA columns (instrumentation also with
         ``ISO_CODE`` and ``ISO_UNIT``); ``comments`` holds the ``.mme`` lines.  Channels are
         read on demand; their values are scaled to the NHTSA units (:data:`UNITS`).
@@ -607,9 +601,8 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
         code_text = code_text.split()[0] if code_text.split() else code_text
         listed.append((int(found.group(1)), code_text, channel_name.strip(), line_no))
     count = chn_header.number("Number of channels", integer=True)
-    if count is not None and count != len(listed):
-        raise InputError(f"{chn}:{chn_header.line('Number of channels')}: Number of channels",
-                         count, f"the number of 'Name of channel NNN' lines ({len(listed)})")
+    chn_header.check(count is None or count == len(listed), "Number of channels", count,
+                     f"the number of 'Name of channel NNN' lines ({len(listed)})")
     rows: list[dict[str, Any]] = []
     codes: dict[int, Code] = {}
     infos: dict[int, _ChannelFile] = {}
@@ -633,18 +626,18 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
             signal_files[number] = path_n
             infos[number] = _ChannelFile(path_n, first_data, scale)
     vehicles, barriers = _objects(header)
-    instrumentation = nhtsa._frame(nhtsa._TABLE_BY_SECTION["INSTRUMENTATION"],
+    instrumentation = frame(TABLE_BY_SECTION["INSTRUMENTATION"],
                                    sorted(rows, key=lambda r: r["CURNO"]))
     by_curve = {r["CURNO"]: r for r in rows}
     for extra in ("ISO_CODE", "ISO_UNIT"):
         instrumentation[extra] = [by_curve[int(c)][extra] for c in instrumentation["CURNO"]]
     tables = {
-        "test": nhtsa._frame(nhtsa._TABLE_BY_SECTION["TEST"], [_test_row(header, len(rows))]),
-        "vehicles": nhtsa._frame(nhtsa._TABLE_BY_SECTION["VEHICLE"], vehicles),
-        "barrier": nhtsa._frame(nhtsa._TABLE_BY_SECTION["BARRIER"], barriers),
-        "occupants": nhtsa._frame(nhtsa._TABLE_BY_SECTION["OCCUPANT"],
+        "test": frame(TABLE_BY_SECTION["TEST"], [_test_row(header, len(rows))]),
+        "vehicles": frame(TABLE_BY_SECTION["VEHICLE"], vehicles),
+        "barrier": frame(TABLE_BY_SECTION["BARRIER"], barriers),
+        "occupants": frame(TABLE_BY_SECTION["OCCUPANT"],
                                   _occupants(rows, codes)),
-        "restraints": nhtsa._frame(nhtsa._TABLE_BY_SECTION["RESTRAINT"], []),
+        "restraints": frame(TABLE_BY_SECTION["RESTRAINT"], []),
         "instrumentation": instrumentation,
     }
 
@@ -653,6 +646,6 @@ def read_mme(path: str | os.PathLike) -> nhtsa.CrashTest:
 
     comments = tuple(f"{name} : {value if value is not None else NOVALUE}"
                      for name, value, _ in entries)
-    return nhtsa.CrashTest(test_no=test_no, source=str(mme), fmt=FORMAT, tables=tables,
+    return CrashTest(test_no=test_no, source=str(mme), fmt=FORMAT, tables=tables,
                            signal_files=signal_files, expected_files=expected, reader=reader,
                            comments=comments)
