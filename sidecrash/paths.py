@@ -14,14 +14,15 @@ from pathlib import Path
 from typing import Any
 
 from .errors import InputError
+from .studyconfig import section_defaults
 
 __all__ = ["DEFAULT_OUTPUT", "NAME_PATTERN", "StudyDirs", "study_dirs", "DEFAULT_STUDY_NAME"]
 
 #: Name of the default study's folders (config/config.yaml).
 DEFAULT_STUDY_NAME = "study"
 
-#: Defaults of the ``output`` configuration section (the same as the workflow schema's).
-DEFAULT_OUTPUT: dict[str, Any] = {"name": DEFAULT_STUDY_NAME}
+#: Defaults of the ``output`` configuration section, read from the workflow config schema.
+DEFAULT_OUTPUT: dict[str, Any] = section_defaults("output")
 
 #: Allowed folder names: a letter or digit, then letters, digits, ``.``, ``_`` or ``-``.
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]*$"

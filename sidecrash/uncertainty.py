@@ -2,7 +2,7 @@
 sensitivity indices, and whether E_SI alone predicts the risk.
 
 What is not known is data: a YAML file of distributions (``sidecrash/data/uncertainty/``,
-checked against ``schema.yaml`` there), each with the parameter-set values or scenario keys it
+checked against ``sidecrash/data/schemas/uncertainty.schema.yaml``), each with the parameter-set values or scenario keys it
 acts on and a source or a stated reason. From it:
 
 * **sensitivity** at fixed impact conditions: a Saltelli design (SALib's Sobol sequence,
@@ -40,7 +40,7 @@ from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
 from . import schema
-from .studyconfig import SCHEMA_PATH
+from .studyconfig import section_defaults
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -57,7 +57,7 @@ UNCERTAINTY_DIR = Path(__file__).resolve().parent / "data" / "uncertainty"
 
 #: Defaults of the ``uncertainty`` configuration section: the workflow config schema's
 #: (``workflow/schemas/config.schema.yaml``), stated there once.
-DEFAULT_UNCERTAINTY: dict[str, Any] = schema.defaults(SCHEMA_PATH)["uncertainty"]
+DEFAULT_UNCERTAINTY: dict[str, Any] = section_defaults("uncertainty")
 
 #: Outputs whose Sobol indices are computed (summary names).
 SENSITIVITY_OUTPUTS = ("E_SI_kJ", "W_DB_kJ", "HIC36", "rib_deflection_mm", "P_torso_AIS3", "P_head_AIS3",

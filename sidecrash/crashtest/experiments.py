@@ -33,8 +33,8 @@ from ..atomic import atomic_write_parquet
 from ..columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, ERROR_COLUMN, NOTES_COLUMN, STATUS_COLUMN, STATUS_FAILED, \
     STATUS_OK, W_DB_kJ
 from ..errors import InputError
-from ..schema import defaults, load_schema, validate
-from ..studyconfig import SCHEMA_PATH
+from ..schema import load_schema, validate
+from ..studyconfig import SCHEMA_PATH, section_defaults
 from . import fetch as fetching
 from . import metrics
 from .metrics import EXPERIMENT_METRICS, TEXT_COLUMNS, MetricOptions
@@ -62,7 +62,7 @@ def experiments_schema() -> Mapping[str, Any]:
 
 
 #: Defaults of the ``experiments`` configuration section, read from its schema.
-DEFAULT_EXPERIMENTS: dict[str, Any] = defaults(experiments_schema())
+DEFAULT_EXPERIMENTS: dict[str, Any] = section_defaults("experiments")
 
 #: Keys of a test entry naming its input: an NHTSA download, an NHTSA test by number (in the
 #: cache of :mod:`sidecrash.crashtest.fetch`) or a table of derived metrics.

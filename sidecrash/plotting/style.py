@@ -27,6 +27,7 @@ import shapely  # noqa: E402
 from ..atomic import atomic_write  # noqa: E402
 from ..contact import place  # noqa: E402
 from ..errors import InputError  # noqa: E402
+from ..studyconfig import section_defaults  # noqa: E402
 
 __all__ = ["plt", "DEFAULT_DPI", "DEFAULT_PLOTS", "save_figure", "style_axes", "mark_t_end", "time_ms", "zones_of",
            "pose", "draw_polygon", "car_polygons", "saved_polygons"]
@@ -115,8 +116,8 @@ ZONE_LINESTYLES = ("-", "--", "-.", ":")
 
 _ZONE_WORK_RE = re.compile(r"^W_DB_(B\d+)_kJ$")
 
-#: Defaults of the ``plots`` configuration section (the same as the workflow schema's).
-DEFAULT_PLOTS: dict[str, Any] = {"dpi": DEFAULT_DPI, "reference_points": "literature_reference_points"}
+#: Defaults of the ``plots`` configuration section, read from the workflow config schema.
+DEFAULT_PLOTS: dict[str, Any] = section_defaults("plots")
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: int = DEFAULT_DPI) -> Path:
