@@ -50,6 +50,14 @@ def _clean(exc: InputError) -> None:
     assert "\n" not in text.strip() and len(text) <= MAX_MESSAGE_CHARS, text[:2000]
 
 
+def _accepted_or_clean(call) -> None:
+    """``call()`` returns, or raises one clean :class:`InputError` (any other exception fails)."""
+    try:
+        call()
+    except InputError as exc:
+        _clean(exc)
+
+
 def _scenario_or_clean_error(load, source) -> None:
     """``load(source)`` gives a complete scenario or raises one clean :class:`InputError`."""
     try:
@@ -116,20 +124,14 @@ def _within(tmp: Path, name: str, data: bytes) -> Path:
 @fuzz_settings(FAST_EXAMPLES)
 @given(st.one_of(st.text(max_size=300), _YAML_TEXT))
 def test_yaml_text_gives_data_or_input_error(text):
-    try:
-        yamlio.load_text(text, "fuzz")
-    except InputError as exc:
-        _clean(exc)
+    _accepted_or_clean(lambda: yamlio.load_text(text, "fuzz"))
 
 
 @fuzz_settings(FAST_EXAMPLES)
 @given(st.binary(max_size=400))
 def test_yaml_bytes_give_data_or_input_error(data):
     with tempfile.TemporaryDirectory() as tmp:
-        try:
-            yamlio.read_yaml_file(_within(Path(tmp), "x.yaml", data), "fuzz")
-        except InputError as exc:
-            _clean(exc)
+        _accepted_or_clean(lambda: yamlio.read_yaml_file(_within(Path(tmp), "x.yaml", data), "fuzz"))
 
 
 # --------------------------------------------------------------------------------------------
@@ -155,20 +157,14 @@ def test_nested_structure_gives_a_scenario_or_input_error(data):
 def test_scenario_yaml_round_trip_gives_a_scenario_or_input_error(data):
     text = yaml.safe_dump(data)
     with tempfile.TemporaryDirectory() as tmp:
-        try:
-            sidecrash.Scenario.from_yaml(_within(Path(tmp), "s.yaml", text.encode("utf-8", "surrogatepass")))
-        except InputError as exc:
-            _clean(exc)
+        _accepted_or_clean(lambda: sidecrash.Scenario.from_yaml(_within(Path(tmp), "s.yaml", text.encode("utf-8", "surrogatepass"))))
 
 
 @fuzz_settings(MODEL_EXAMPLES)
 @given(_SCENARIO)
 def test_scenario_model_checks_give_a_model_or_input_error(data):
     """Past the scenario's own checks, the model's (parameter set, ranges that need the cars)."""
-    try:
-        build_model(sidecrash.Scenario.from_dict(data))
-    except InputError as exc:
-        _clean(exc)
+    _accepted_or_clean(lambda: build_model(sidecrash.Scenario.from_dict(data)))
 
 
 _SET_ITEMS = st.lists(
@@ -235,10 +231,7 @@ def test_set_on_the_command_line_exits_0_or_2_before_simulating(items):
 @given(st.one_of(st.binary(max_size=300), _YAML_TEXT.map(lambda t: t.encode("utf-8", "surrogatepass"))))
 def test_config_file_bytes_give_a_config_or_input_error(data):
     with tempfile.TemporaryDirectory() as tmp:
-        try:
-            studyconfig.load_study_config([_within(Path(tmp), "c.yaml", data)])
-        except InputError as exc:
-            _clean(exc)
+        _accepted_or_clean(lambda: studyconfig.load_study_config([_within(Path(tmp), "c.yaml", data)]))
 
 
 _CONFIG_SECTIONS = st.sampled_from(["study", "fit", "delta_v", "example", "experiments", "validation", "plots"])
@@ -259,10 +252,7 @@ _SCHEMA = yamlio.read_yaml_file(studyconfig.SCHEMA_PATH, "schema")
 @given(st.one_of(_CONFIG, _NESTED))
 def test_config_structure_gives_a_config_or_input_error(data):
     config = studyconfig.merge_config(copy.deepcopy(_CI), data if isinstance(data, dict) else {"study": data})
-    try:
-        studyconfig.apply_schema(config, _SCHEMA)
-    except InputError as exc:
-        _clean(exc)
+    _accepted_or_clean(lambda: studyconfig.apply_schema(config, _SCHEMA))
 
 
 @fuzz_settings(CONFIG_EXAMPLES)
@@ -305,10 +295,7 @@ def test_nhtsa_bytes_give_a_test_or_input_error(data, name, prefix):
     with tempfile.TemporaryDirectory() as tmp:
         path = _within(Path(tmp), name, prefix + data)
         for target in (path, Path(tmp)):
-            try:
-                _read_everything(target)
-            except InputError as exc:
-                _clean(exc)
+            _accepted_or_clean(lambda: _read_everything(target))
 
 
 @fuzz_settings(NHTSA_EXAMPLES)

@@ -209,7 +209,8 @@ def test_schema_rejects_unknown_keys():
      "a value (the key is required)"),
     ({**riskfit.DEFAULT_FIT, "head_ais_levels": [2, 5]}, "fit", None, "fit.head_ais_levels",
      "a list of values, each one of: 2, 3, 4"),
-    (2, "experiments", "min_tests_fit", "experiments.min_tests_fit", "a whole number >= 3"),
+    (2, "experiments", "min_tests_fit", "experiments.min_tests_fit",
+     "an integer >= 3 (two coefficients and one degree of freedom)"),
 ])
 def test_check_section_names_the_key_in_the_house_wording(value, section, key, field, allowed):
     with pytest.raises(InputError) as info:
