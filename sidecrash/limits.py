@@ -20,6 +20,7 @@ from typing import Any
 
 from .units import KMH_TO_M_S
 from .errors import InputError
+from .schema import first_broken_rule
 
 __all__ = [
     "Range",
@@ -180,11 +181,10 @@ def check_range(name: str, value: Any, allowed: Range, *, nullable: bool = False
     """
     if value is None and nullable:
         return
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(name, value, "a finite number" + (" or null" if nullable else "")
-                         + f" ({allowed.describe()})")
-    if not allowed.contains(value):
-        raise InputError(name, value, f"a number {allowed.describe()}: {allowed.reason}")
+    number = not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+    if not (number and allowed.contains(value)):
+        raise InputError(name, value, f"a number {allowed.describe()}: {allowed.reason}" if number else
+                         "a finite number" + (" or null" if nullable else "") + f" ({allowed.describe()})")
 
 
 def check_scenario_numbers(data: Mapping[str, Any], nullable: set[tuple[str, str]]) -> None:
@@ -201,11 +201,12 @@ def check_scenario_numbers(data: Mapping[str, Any], nullable: set[tuple[str, str
         check_range(f"{section}.{key}", data[section][key], allowed, nullable=(section, key) in nullable)
     solver = data["solver"]
     limit = MAX_STEP_FRACTION_OF_T_MAX * solver["t_max_s"]
-    if solver["time_step_s"] > limit:
-        raise InputError("solver.time_step_s", solver["time_step_s"],
-                         f"a step <= t_max_s / {1 / MAX_STEP_FRACTION_OF_T_MAX:g} = {limit:g} s")
-    if solver["t_limit_s"] < solver["t_max_s"]:
-        raise InputError("solver.t_limit_s", solver["t_limit_s"], f"a time >= solver.t_max_s = {solver['t_max_s']:g} s")
+    first_broken_rule([
+        ("solver.time_step_s", solver["time_step_s"], solver["time_step_s"] <= limit,
+         f"a step <= t_max_s / {1 / MAX_STEP_FRACTION_OF_T_MAX:g} = {limit:g} s"),
+        ("solver.t_limit_s", solver["t_limit_s"], solver["t_limit_s"] >= solver["t_max_s"],
+         f"a time >= solver.t_max_s = {solver['t_max_s']:g} s"),
+    ])
 
 
 def stiffest_period_s(striking, struck, solids: Mapping[str, Any] | None = None) -> tuple[float, str]:
@@ -266,17 +267,20 @@ def check_model(scenario, striking, struck, solids: Mapping[str, Any] | None = N
     solver, impact = scenario["solver"], scenario["impact"]
     dt, t_max = solver["time_step_s"], solver["t_max_s"]
     period, what = stiffest_period_s(striking, struck, solids)
-    if dt > period / STEPS_PER_PERIOD:
-        raise InputError("solver.time_step_s", dt,
-                         f"a step <= {period / STEPS_PER_PERIOD:.3g} s: at least {STEPS_PER_PERIOD} steps per "
-                         f"period of the stiffest contact ({what}: {period:.3g} s)")
-    memory = run_memory_bytes(dt, max(t_max, solver["t_limit_s"]), len(striking.zones) * len(struck.zones))
-    if memory > MAX_RUN_MEMORY_BYTES:
-        smallest = t_max / (MAX_RUN_MEMORY_BYTES / (MEMORY_PER_STEP_BYTES + MEMORY_PER_STEP_PER_PAIR_BYTES
-                                                    * len(striking.zones) * len(struck.zones)))
-        raise InputError("solver.time_step_s", dt,
-                         f"a step >= {smallest:.3g} s for t_max_s = {t_max:g} s: this one needs about "
-                         f"{memory / 2**30:.3g} GiB of time histories (at most {MAX_RUN_MEMORY_BYTES / 2**30:g} GiB)")
+    n_pairs = len(striking.zones) * len(struck.zones)
+    memory = run_memory_bytes(dt, max(t_max, solver["t_limit_s"]), n_pairs)
+    smallest = t_max / (MAX_RUN_MEMORY_BYTES / (MEMORY_PER_STEP_BYTES + MEMORY_PER_STEP_PER_PAIR_BYTES * n_pairs))
+    gap = impact["initial_gap_m"]
+    closing_m_s = KMH_TO_M_S * scenario["striking"]["speed_kmh"] * math.sin(math.radians(impact["angle_deg"]))
+    latest_m = closing_m_s * MAX_CONTACT_START_FRACTION * t_max
+    first_broken_rule([
+        ("solver.time_step_s", dt, not dt > period / STEPS_PER_PERIOD,
+         f"a step <= {period / STEPS_PER_PERIOD:.3g} s: at least {STEPS_PER_PERIOD} steps per "
+         f"period of the stiffest contact ({what}: {period:.3g} s)"),
+        ("solver.time_step_s", dt, not memory > MAX_RUN_MEMORY_BYTES,
+         f"a step >= {smallest:.3g} s for t_max_s = {t_max:g} s: this one needs about "
+         f"{memory / 2**30:.3g} GiB of time histories (at most {MAX_RUN_MEMORY_BYTES / 2**30:g} GiB)"),
+    ])
     curves = scenario["occupant"]["risk_curves"]
     if solids is not None and curves is not None:
         from .injury import es2re_risks
@@ -286,15 +290,12 @@ def check_model(scenario, striking, struck, solids: Mapping[str, Any] | None = N
         except InputError as exc:
             where = "" if exc.field == "curves file" else f" ({exc.field})"
             raise InputError(f"occupant.risk_curves{where}", exc.value, exc.allowed) from None
-    gap = impact["initial_gap_m"]
-    if gap > 0:
-        closing_m_s = KMH_TO_M_S * scenario["striking"]["speed_kmh"] * math.sin(math.radians(impact["angle_deg"]))
-        latest_m = closing_m_s * MAX_CONTACT_START_FRACTION * t_max
-        if gap > latest_m:
-            raise InputError("impact.initial_gap_m", gap,
-                             f"a gap <= {latest_m:.3g} m: the striking car closes it at {closing_m_s:.3g} m/s and "
-                             f"contact must begin within the first {MAX_CONTACT_START_FRACTION:g} of "
-                             f"t_max_s = {t_max:g} s")
+    first_broken_rule([
+        ("impact.initial_gap_m", gap, not (gap > 0 and gap > latest_m),
+         f"a gap <= {latest_m:.3g} m: the striking car closes it at {closing_m_s:.3g} m/s and "
+         f"contact must begin within the first {MAX_CONTACT_START_FRACTION:g} of "
+         f"t_max_s = {t_max:g} s"),
+    ])
 
 
 def collision_happened(summary: Mapping[str, Any]) -> bool:

@@ -32,7 +32,8 @@ from .errors import InputError, excerpt
 
 __all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
            "dotted_path",
-           "with_defaults", "defaults", "require_keys", "require_unique", "finite_number"]
+           "with_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule",
+           "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
 SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
@@ -332,14 +333,28 @@ def require_unique(name: str, values: Sequence[Any], allowed: str) -> None:
         raise InputError(name, list(values), allowed)
 
 
+def first_broken_rule(rules: Sequence[tuple[str, Any, bool, str]]) -> None:
+    """Refuse the first rule of a table that does not hold: one :class:`InputError` naming its
+    field, its value and what is allowed.
+
+    Parameters
+    ----------
+    rules : sequence of (field, value, holds, allowed)
+        The cross-field rules of one check, in the order they are reported (``holds`` False:
+        the rule is broken).
+    """
+    for field, value, holds, allowed in rules:
+        if not holds:
+            raise InputError(field, value, allowed)
+
+
 def finite_number(name: str, value: Any, *, positive: bool = False, unit: str = "") -> float:
     """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
     naming ``name``; booleans are not numbers (numpy scalars are). ``unit`` is added to the
     allowed text (``a finite number > 0 [s]``)."""
     suffix = (" > 0" if positive else "") + (f" [{unit}]" if unit else "")
-    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating))
-            or not math.isfinite(value)):
-        raise InputError(name, value, "a finite number" + suffix)
-    if positive and not value > 0:
-        raise InputError(name, value, "a number" + suffix)
+    number = (not isinstance(value, (bool, np.bool_)) and isinstance(value, (int, float, np.integer, np.floating))
+              and math.isfinite(value))
+    if not (number and (value > 0 or not positive)):
+        raise InputError(name, value, ("a number" if number else "a finite number") + suffix)
     return float(value)

@@ -37,7 +37,7 @@ override them).
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from types import MappingProxyType
 
 import numpy as np
@@ -140,20 +140,52 @@ def _check_class(cfc_class, field: str = "cfc_class") -> int:
     return int(cfc_class)
 
 
+def _series_problems(named: Mapping[str, object], arrays: dict[str, np.ndarray], *, min_samples: int,
+                     size_suffix: str, increasing: str | None) -> Iterator[tuple[str, object, str]]:
+    """The rules of equally sampled signals as one table, broken ones yielded in order as
+    ``(field, value, allowed)``: every array 1-D and finite (stored in ``arrays``), all as long
+    as the first, at least ``min_samples`` samples, the array named ``increasing`` strictly
+    increasing."""
+    for name, values in named.items():
+        try:
+            arr = np.asarray(values, dtype=float)
+        except (TypeError, ValueError):
+            arr = None
+        bad = np.flatnonzero(~np.isfinite(arr)) if arr is not None and arr.ndim == 1 else None
+        if bad is None or bad.size:
+            yield ((name, values if arr is None else f"array of shape {arr.shape}",
+                    "a one-dimensional array of finite numbers") if bad is None
+                   else (f"{name}[{bad[0]}]", float(arr[bad[0]]), "a finite number"))
+            return
+        arrays[name] = arr
+    (first, n), *rest = [(name, arr.size) for name, arr in arrays.items()]
+    yield from ((f"{name}{size_suffix}", f"{size} samples", f"as many samples as {first} ({n})")
+                for name, size in rest if size != n)
+    if n < min_samples:
+        yield f"{first}{size_suffix}", f"{n} samples", f"at least {min_samples} samples"
+    if increasing is not None:
+        t = arrays[increasing]
+        for k in np.flatnonzero(np.diff(t) <= 0.0)[:1] + 1:
+            yield (f"{increasing}[{k}]", float(t[k]),
+                   f"strictly increasing times: a value > {increasing}[{k - 1}] = {t[k - 1]!r}")
+
+
+def _checked_series(named: Mapping[str, object], *, min_samples: int = 0, size_suffix: str = "",
+                    increasing: str | None = None) -> list[np.ndarray]:
+    """The arrays of ``named`` (name -> values) as float arrays, or one :class:`InputError` for the
+    first broken rule of :func:`_series_problems`."""
+    arrays: dict[str, np.ndarray] = {}
+    problem = next(_series_problems(named, arrays, min_samples=min_samples, size_suffix=size_suffix,
+                                    increasing=increasing), None)
+    if problem is not None:
+        raise InputError(*problem)
+    return list(arrays.values())
+
+
 def finite_1d(values, field: str) -> np.ndarray:
     """``values`` as a 1-D float array of finite numbers, else one :class:`InputError` naming
     ``field`` (or ``field[k]``, the first non-finite sample)."""
-    try:
-        arr = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        arr = None
-    if arr is None or arr.ndim != 1:
-        raise InputError(field, values if arr is None else f"array of shape {arr.shape}",
-                         "a one-dimensional array of finite numbers")
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        raise InputError(f"{field}[{bad[0]}]", float(arr[bad[0]]), "a finite number")
-    return arr
+    return _checked_series({field: values})[0]
 
 
 def time_series(t_s, channels: Mapping[str, object], *, min_samples: int = 2,
@@ -177,18 +209,8 @@ def time_series(t_s, channels: Mapping[str, object], *, min_samples: int = 2,
     tuple of ndarray
         ``(t, *channels)`` as float arrays.
     """
-    t = finite_1d(t_s, "t_s")
-    arrays = [finite_1d(values, name) for name, values in channels.items()]
-    for name, arr in zip(channels, arrays):
-        if arr.size != t.size:
-            raise InputError(f"{name}{size_suffix}", f"{arr.size} samples", f"as many samples as t_s ({t.size})")
-    if t.size < min_samples:
-        raise InputError(f"t_s{size_suffix}", f"{t.size} samples", f"at least {min_samples} samples")
-    not_increasing = np.flatnonzero(np.diff(t) <= 0.0)
-    if not_increasing.size:
-        k = int(not_increasing[0]) + 1
-        raise InputError(f"t_s[{k}]", float(t[k]), f"strictly increasing times: a value > t_s[{k - 1}] = {t[k - 1]!r}")
-    return (t, *arrays)
+    return tuple(_checked_series({"t_s": t_s, **channels}, min_samples=min_samples, size_suffix=size_suffix,
+                                 increasing="t_s"))
 
 
 def sampling_interval_s(t_s) -> float:
@@ -320,12 +342,7 @@ def resultant(*components) -> np.ndarray:
     """
     if len(components) < 2:
         raise InputError("components", len(components), "at least 2 component signals")
-    arrays = [finite_1d(c, f"components[{i}]") for i, c in enumerate(components)]
-    n = arrays[0].size
-    for i, arr in enumerate(arrays):
-        if arr.size != n:
-            raise InputError(f"components[{i}].size", int(arr.size), f"same length as "
-                             f"components[0] ({n})")
+    arrays = _checked_series({f"components[{i}]": c for i, c in enumerate(components)}, size_suffix=".size")
     return np.sqrt(np.sum(np.square(np.vstack(arrays)), axis=0))
 
 
