@@ -198,10 +198,11 @@ def _zone_from_params(spec: Mapping[str, Any], field: str, edge: str) -> Zone:
     poly = np.asarray(raw, dtype=float)
     poly = _ccw(poly)
     geom = shapely.Polygon(poly)
-    if not geom.is_valid or geom.area <= 0:
-        raise InputError(f"{field}.polygon_m", raw, "a simple polygon with positive area")
-    if abs(geom.convex_hull.area - geom.area) > _TILING_RTOL * geom.area:
-        raise InputError(f"{field}.polygon_m", raw, "a convex polygon (the contact model needs convex zones)")
+    schema.first_broken_rule([
+        (f"{field}.polygon_m", raw, geom.is_valid and geom.area > 0, "a simple polygon with positive area"),
+        (f"{field}.polygon_m", raw, abs(geom.convex_hull.area - geom.area) <= _TILING_RTOL * geom.area,
+         "a convex polygon (the contact model needs convex zones)"),
+    ])
     k = [float(spec.get(key, ZONE_DEFAULTS[key])) for key in ("k1_N_per_m6", "k2_N_per_m4", "k3_N_per_m2")]
     lo, hi = poly.min(axis=0), poly.max(axis=0)
     # Width b runs along the contact edge: along v for a front zone, along u for a side zone.
@@ -228,29 +229,23 @@ def _check_characteristic(zone: Zone, field: str) -> None:
 def _check_tiling(zones: Sequence[Zone], outline: np.ndarray, edge: str, field: str) -> None:
     body = shapely.Polygon(outline)
     polys = [shapely.Polygon(z.polygon_m) for z in zones]
-    for z, poly in zip(zones, polys):
-        if poly.difference(body).area > _TILING_RTOL * poly.area:
-            raise InputError(f"{field}[{z.name}].polygon_m", z.polygon_m.tolist(), "a polygon inside the body outline")
-    for i in range(len(zones)):
-        for j in range(i + 1, len(zones)):
-            overlap = polys[i].intersection(polys[j]).area
-            if overlap > _TILING_RTOL * min(polys[i].area, polys[j].area):
-                raise InputError(
-                    f"{field}[{zones[j].name}].polygon_m", zones[j].polygon_m.tolist(),
-                    f"a zone that does not overlap zone {zones[i].name} (overlap {overlap:.3g} m^2)",
-                )
-    # The zones must cover the whole contact edge without gaps.
+    # The zones must lie inside the body, not overlap and cover the whole contact edge without gaps.
     lo, hi = outline.min(axis=0), outline.max(axis=0)
     if edge == "front":
         edge_line = shapely.LineString([(hi[0], lo[1]), (hi[0], hi[1])])
     else:
         edge_line = shapely.LineString([(lo[0], hi[1]), (hi[0], hi[1])])
     covered = shapely.union_all(polys).intersection(edge_line).length
-    if covered < edge_line.length * (1 - _TILING_RTOL):
-        raise InputError(
-            f"{field}", [z.name for z in zones],
-            f"zones that tile the {edge} edge without gaps (they cover {covered:.4g} of {edge_line.length:.4g} m)",
-        )
+    overlaps = [(i, j, polys[i].intersection(polys[j]).area) for i in range(len(zones)) for j in range(i + 1, len(zones))]
+    schema.first_broken_rule([
+        *((f"{field}[{z.name}].polygon_m", z.polygon_m.tolist(), poly.difference(body).area <= _TILING_RTOL * poly.area,
+           "a polygon inside the body outline") for z, poly in zip(zones, polys)),
+        *((f"{field}[{zones[j].name}].polygon_m", zones[j].polygon_m.tolist(),
+           overlap <= _TILING_RTOL * min(polys[i].area, polys[j].area),
+           f"a zone that does not overlap zone {zones[i].name} (overlap {overlap:.3g} m^2)") for i, j, overlap in overlaps),
+        (f"{field}", [z.name for z in zones], covered >= edge_line.length * (1 - _TILING_RTOL),
+         f"zones that tile the {edge} edge without gaps (they cover {covered:.4g} of {edge_line.length:.4g} m)"),
+    ])
 
 
 #: Vehicles built by :func:`vehicle_from_params`, by their entry's canonical JSON (a study builds
@@ -291,17 +286,17 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
                                      "front_overhang_m", "track_m", "cg_to_front_axle_m", "crush_limit_m",
                                      "elastic_fraction"))
     # Cross-field rules: the axles and the track fit the body.
-    if wheelbase + overhang > length:
-        raise InputError(f"{field}.wheelbase_m", wheelbase, f"wheelbase + front overhang <= length ({length} m)")
-    if a > wheelbase:
-        raise InputError(f"{field}.cg_to_front_axle_m", a, f"a value between 0 and the wheelbase {wheelbase} m")
-    if track > width:
-        raise InputError(f"{field}.track_m", track, f"a value <= the width {width} m")
+    tyre = spec["tyre"]
+    schema.first_broken_rule([
+        (f"{field}.wheelbase_m", wheelbase, wheelbase + overhang <= length,
+         f"wheelbase + front overhang <= length ({length} m)"),
+        (f"{field}.cg_to_front_axle_m", a, a <= wheelbase, f"a value between 0 and the wheelbase {wheelbase} m"),
+        (f"{field}.track_m", track, track <= width, f"a value <= the width {width} m"),
+        (f"{field}.tyre", tyre, tyre is None or tyre_allowed is None or tyre in tyre_allowed,
+         "a tyre data set name: " + ", ".join(tyre_allowed or ())),
+    ])
     elastic_limit = float(spec["elastic_limit_m"]) if "elastic_limit_m" in spec else np.inf
     edge = spec["contact_edge"]
-    tyre = spec["tyre"]
-    if tyre is not None and tyre_allowed is not None and tyre not in tyre_allowed:
-        raise InputError(f"{field}.tyre", tyre, "a tyre data set name: " + ", ".join(tyre_allowed))
 
     half_l, half_w = length / 2, width / 2
     outline = np.array([[-half_l, -half_w], [half_l, -half_w], [half_l, half_w], [-half_l, half_w]])
