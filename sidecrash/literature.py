@@ -66,9 +66,6 @@ SCHEMA_VERSION = REFERENCE_SCHEMA["properties"]["schema_version"]["const"]
 #: Quantities a reference risk may give: a region's risk or the joint risk of eq. 28.
 QUANTITIES = tuple(REFERENCE_SCHEMA["$defs"]["risk"]["properties"]["quantity"]["enum"])
 
-#: Figure panels per body region (Fig. 18 torso, Fig. 19 head) and their AIS levels.
-PANEL_LEVELS: Mapping[str, tuple[int, ...]] = {"head": (2, 3, 4), "torso": (3, 4)}
-
 #: Mark kinds.
 MARKS = tuple(REFERENCE_SCHEMA["$defs"]["point"]["properties"]["mark"]["enum"])
 
@@ -208,13 +205,7 @@ def _risk(where: str, spec: Mapping[str, Any]) -> ReferenceRisk:
     high = float(spec.get("risk", spec.get("risk_high")))
     if high < low:
         raise InputError(f"{where}.risk_high", high, f"a number >= risk_low = {low:g}")
-    panels = spec.get("panels", [quantity])
-    if quantity != "joint" and list(panels) != [quantity]:
-        raise InputError(f"{where}.panels", panels, f"[{quantity}] (a {quantity} risk belongs on the {quantity} figure)")
-    for region in panels:
-        if level not in PANEL_LEVELS[region]:
-            raise InputError(f"{where}.ais_level", level, f"a level with a {region} panel: "
-                             + ", ".join(map(str, PANEL_LEVELS[region])))
+    panels = spec.get("panels", [quantity])  # the schema has matched them to the quantity and level
     return ReferenceRisk(quantity, int(level), low, high, tuple(panels))
 
 
@@ -222,14 +213,15 @@ def _point(where: str, spec: Mapping[str, Any]) -> ReferencePoint:
     """A checked reference point: its label cites it and says it is not a measurement; a point
     mark has one energy and one risk."""
     reference, label, mark = spec["reference"], _text(spec["label"]), spec["mark"]
-    if NOT_A_MEASUREMENT not in label or f"[{reference}]" not in label:
-        raise InputError(f"{where}.label", label,
-                         f"a legend text citing [{reference}] and saying '{NOT_A_MEASUREMENT}'")
     conversion = _conversion(f"{where}.conversion", spec["conversion"])
     parsed = tuple(_risk(f"{where}.risks[{k}]", r) for k, r in enumerate(spec["risks"]))
     n_energies = len(conversion.get("delta_v_kmh", (None,)))
-    if mark == "point" and (n_energies != 1 or any(r.risk_low != r.risk_high for r in parsed)):
-        raise InputError(f"{where}.mark", mark, "interval (the entry gives a range of energies or risks)")
+    schema.first_broken_rule([
+        (f"{where}.label", label, NOT_A_MEASUREMENT in label and f"[{reference}]" in label,
+         f"a legend text citing [{reference}] and saying '{NOT_A_MEASUREMENT}'"),
+        (f"{where}.mark", mark, mark != "point" or (n_energies == 1 and all(r.risk_low == r.risk_high for r in parsed)),
+         "interval (the entry gives a range of energies or risks)"),
+    ])
     return ReferencePoint(
         id=_text(spec["id"]), reference=int(reference), label=label, what=_text(spec["what"]),
         paper_section=_text(spec["paper_section"]), quote=_text(spec["quote"]), mark=mark,

@@ -159,3 +159,14 @@ def test_unknown_reference_set_or_missing_file():
     with pytest.raises(InputError) as info:
         literature.load_reference_points("/nonexistent/refs.yaml")
     assert "an existing YAML file" in info.value.allowed
+
+
+def test_joint_risk_names_its_panels_in_the_schema(tmp_path):
+    def drop_panels(points):
+        del points[1]["risks"][0]["panels"]
+
+    path = _reference_file(tmp_path, drop_panels)
+    with pytest.raises(InputError) as info:
+        literature.load_reference_points(path)
+    assert info.value.field == f"{path}: points[1].risks[0].panels"
+    assert "required" in info.value.allowed

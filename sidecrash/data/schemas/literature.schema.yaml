@@ -1,8 +1,8 @@
 # JSON Schema (2020-12) of a literature reference-point file
 # (sidecrash/data/literature_reference_points.yaml), read by
 # sidecrash.literature.load_reference_points. Kept in Python: a label citing its own reference,
-# the paper's E_SI reproduced by the conversion, risk_high >= risk_low, panels matching the
-# quantity and AIS level, a point mark only for one energy and one risk, unique ids.
+# the paper's E_SI reproduced by the conversion, risk_high >= risk_low, a point mark only for one
+# energy and one risk, unique ids. Here: the panels matching the quantity and the AIS level.
 $schema: https://json-schema.org/draft/2020-12/schema
 title: sidecrash literature reference points
 type: object
@@ -105,6 +105,21 @@ $defs:
           - {required: [risk], not: {anyOf: [{required: [risk_low]}, {required: [risk_high]}]}}
           - {required: [risk_low, risk_high], not: {required: [risk]}}
         x-allowed: risk (a fraction 0..1) or both risk_low and risk_high, not both
+      # A head or torso risk belongs on its own figure (panels default to [quantity]); a joint
+      # risk names its panels.
+      - if: {properties: {quantity: {const: head}}}
+        then: {properties: {panels: {const: [head], x-allowed: "[head] (a head risk belongs on the head figure)"}}}
+      - if: {properties: {quantity: {const: torso}}}
+        then: {properties: {panels: {const: [torso], x-allowed: "[torso] (a torso risk belongs on the torso figure)"}}}
+      - if: {properties: {quantity: {const: joint}}}
+        then: {required: [panels]}
+      # The AIS level must have a panel on every figure that shows the mark.
+      - if: {anyOf: [{required: [panels], properties: {panels: {contains: {const: head}}}},
+                     {not: {required: [panels]}, properties: {quantity: {const: head}}}]}
+        then: {properties: {ais_level: {enum: [2, 3, 4], x-allowed: "a level with a head panel: 2, 3, 4"}}}
+      - if: {anyOf: [{required: [panels], properties: {panels: {contains: {const: torso}}}},
+                     {not: {required: [panels]}, properties: {quantity: {const: torso}}}]}
+        then: {properties: {ais_level: {enum: [3, 4], x-allowed: "a level with a torso panel: 3, 4"}}}
   positive:
     type: number
     exclusiveMinimum: 0
