@@ -146,17 +146,18 @@ class Scenario:
     def _validate(self) -> None:
         d = self.data
         schema.validate(d, "scenario", "")
-        params = d["params"]
-        if not isinstance(params, (str, Path, Mapping)):
-            raise InputError("params", params, "a parameter-set name, a YAML path or a mapping")
         check_scenario_numbers(d, _OPTIONAL_NUMBERS)
-        if d["occupant"]["enabled"] and d["solver"]["t_max_s"] < OCCUPANT_MIN_END_s:
-            raise InputError("solver.t_max_s", d["solver"]["t_max_s"],
-                             f"at least {OCCUPANT_MIN_END_s:g} s when the occupant runs (its loads are "
-                             "evaluated to 0.1 s, as in the paper), or occupant.enabled: false")
         curves = d["occupant"]["risk_curves"]
-        if curves is not None and not isinstance(curves, (str, Path)):
-            raise InputError("occupant.risk_curves", curves, "null or a path to a YAML file of risk curves")
+        schema.first_broken_rule([
+            ("params", d["params"], isinstance(d["params"], (str, Path, Mapping)),
+             "a parameter-set name, a YAML path or a mapping"),
+            ("solver.t_max_s", d["solver"]["t_max_s"],
+             not d["occupant"]["enabled"] or d["solver"]["t_max_s"] >= OCCUPANT_MIN_END_s,
+             f"at least {OCCUPANT_MIN_END_s:g} s when the occupant runs (its loads are "
+             "evaluated to 0.1 s, as in the paper), or occupant.enabled: false"),
+            ("occupant.risk_curves", curves, curves is None or isinstance(curves, (str, Path)),
+             "null or a path to a YAML file of risk curves"),
+        ])
 
     def __getitem__(self, section: str) -> Any:
         return self.data[section]
