@@ -50,7 +50,7 @@ import numpy as np
 
 from .units import G_ACCEL_m_s2
 from .errors import InputError
-from .params import require_number
+from . import schema
 
 __all__ = ["EDGE_BLEND_m", "SUBSTEPS", "DummySolid", "OccupantInput", "OccupantResult", "dummy_from_params",
            "integrate_solid", "simulate_solid", "station_depth", "SOLID_NAMES"]
@@ -71,9 +71,10 @@ _P_MASS, _P_KU, _P_DU, _P_KV, _P_DV, _P_KDOOR, _P_ALPHA, _P_HALF, _P_U0, _P_V0, 
 # Columns of the input table of :func:`integrate_solid`.
 _IN_ETA_C, _IN_ETA_C_RATE, _IN_OMEGA, _IN_ALPHA, _IN_AU, _IN_AV = range(6)
 
-_KEYS = ("mass_kg", "u_m", "v_m", "half_width_m", "clearance_m", "k_u_N_per_m", "d_u_N_s_per_m",
-         "k_v_N_per_m", "d_v_N_s_per_m", "k_door_N_per_m", "door_damping_s_per_m", "intrusion_factor")
-_POSITIVE = {"mass_kg", "half_width_m", "clearance_m", "k_u_N_per_m", "k_v_N_per_m", "k_door_N_per_m"}
+#: Schema of a parameter set's ``dummy`` entry (``$defs/dummy`` of the parameter-set schema): the
+#: solids' keys, their types and ranges are stated there once.
+DUMMY_SCHEMA = schema.subschema("params", "dummy")
+_KEYS = tuple(schema.load_schema("params")["$defs"]["solid"]["required"])
 
 
 @dataclass(frozen=True)
@@ -120,27 +121,8 @@ class DummySolid:
 
 def dummy_from_params(spec: Mapping[str, Any]) -> dict[str, DummySolid]:
     """Build the head and torso solids from a parameter set's ``dummy`` entry."""
-    if not isinstance(spec, Mapping) or not isinstance(spec.get("solids"), Mapping):
-        raise InputError("dummy.solids", spec, "a mapping with entries head and torso")
-    solids = {}
-    for name in SOLID_NAMES:
-        entry = spec["solids"].get(name)
-        field = f"dummy.solids.{name}"
-        if not isinstance(entry, Mapping):
-            raise InputError(field, entry, "a mapping of solid parameters: " + ", ".join(_KEYS))
-        for key in entry:
-            if key not in _KEYS:
-                raise InputError(f"{field}.{key}", entry[key], "one of the keys: " + ", ".join(_KEYS))
-        values = {}
-        for key in _KEYS:
-            if key in _POSITIVE:
-                values[key] = require_number(entry, key, field, minimum=0.0)
-            elif key in ("u_m", "v_m"):
-                values[key] = require_number(entry, key, field)
-            else:
-                values[key] = require_number(entry, key, field, minimum=0.0, exclusive=False)
-        solids[name] = DummySolid(name, **values)
-    return solids
+    schema.validate(spec, DUMMY_SCHEMA, "dummy")
+    return {name: DummySolid(name, **{key: float(spec["solids"][name][key]) for key in _KEYS}) for name in SOLID_NAMES}
 
 
 def station_depth(u_station_m: float, zone_u_m: np.ndarray, depth_m: np.ndarray, blend_m: float) -> np.ndarray:
