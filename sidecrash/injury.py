@@ -56,6 +56,7 @@ from .injurycurves import (
     load_curves,
     resolve_curves,
 )
+from . import schema
 from .schema import finite_number
 from .signals import time_series
 
@@ -113,7 +114,10 @@ ES2RE_PREDICTORS: Mapping[str, str] = MappingProxyType(
 )
 
 _MAPPING_KEY_RE = re.compile(r"^P_(head|torso)_AIS([1-6])$")
-_MAPPING_KEYS_ALLOWED = "keys P_head_AIS<n> or P_torso_AIS<n>, n = 1..6"
+#: Schema of an ES-2re mapping given to :func:`es2re_risks`: the keys and values of a curve
+#: file's ``es2re_mapping`` (``$defs/es2re_mapping`` of the risk-curve schema), non-empty.
+_MAPPING_SCHEMA = {**schema.subschema("risk_curves", "es2re_mapping"), "type": "object", "minProperties": 1,
+                   "x-allowed": "a non-empty mapping P_head_AIS<n> / P_torso_AIS<n> -> curve name"}
 
 
 # --------------------------------------------------------------------------------------------
@@ -336,14 +340,10 @@ def _mapping_entries(
 ) -> list[tuple[str, str, int, RiskCurve]]:
     """Validate an ES-2re mapping against a curve set: (key, region, level, curve) sorted."""
     where = f"{origin} es2re_mapping" if origin else "es2re_mapping"
-    if not isinstance(mapping, Mapping) or not mapping:
-        raise InputError(where, mapping,
-                         "a non-empty mapping P_head_AIS<n> / P_torso_AIS<n> -> curve name")
+    schema.validate(dict(mapping) if isinstance(mapping, Mapping) else mapping, _MAPPING_SCHEMA, where)
     entries = []
     for key, name in mapping.items():
-        m = _MAPPING_KEY_RE.match(key) if isinstance(key, str) else None
-        if m is None:
-            raise InputError(f"{where}.{key}", key, _MAPPING_KEYS_ALLOWED)
+        m = _MAPPING_KEY_RE.match(key)
         region, level = m.group(1), int(m.group(2))
         predictor = ES2RE_PREDICTORS[region]
         fitting = [c.name for c in cs.values()

@@ -17,10 +17,7 @@ properties:
       Which curve gives each ES-2re risk of sidecrash.injury.es2re_risks: keys P_head_AIS<n>
       (from HIC36) and P_torso_AIS<n> (from rib_deflection_mm), values curve names.
     type: [object, "null"]
-    propertyNames:
-      pattern: "^P_(head|torso)_AIS[1-6]$"
-      x-allowed: "keys P_head_AIS<n> or P_torso_AIS<n>, n = 1..6"
-    additionalProperties: {type: string, x-allowed: a curve name}
+    $ref: "#/$defs/es2re_mapping"
     x-allowed: "a mapping P_head_AIS<n> / P_torso_AIS<n> -> curve name"
   curves:
     description: The curves.
@@ -29,6 +26,14 @@ properties:
     items: {$ref: "#/$defs/curve"}
     x-allowed: a non-empty list of curves
 $defs:
+  es2re_mapping:
+    description: >-
+      The keys and values of an ES-2re mapping, of a file's and of one given to
+      sidecrash.injury.es2re_risks (a non-empty mapping there).
+    propertyNames:
+      pattern: "^P_(head|torso)_AIS[1-6]$"
+      x-allowed: "keys P_head_AIS<n> or P_torso_AIS<n>, n = 1..6"
+    additionalProperties: {type: string, x-allowed: a curve name}
   curve:
     description: One curve, P(AIS >= ais_level) as a function of predictor.
     type: object
