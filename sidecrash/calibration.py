@@ -157,11 +157,12 @@ def _parameter(name: str, spec: Mapping[str, Any], where: str) -> Parameter:
     """A fitted parameter; the schema has checked the keys, the bounds are checked here."""
     spec = {**PARAMETER_DEFAULTS, **spec}
     lower, upper = spec["bounds"]
-    if not lower < upper or (spec["log"] and lower <= 0):
-        raise InputError(f"{where}.{name}.bounds", spec["bounds"],
-                         "[lower, upper] with lower < upper (and lower > 0 for a log-scaled parameter)")
-    if not lower <= spec["initial"] <= upper:
-        raise InputError(f"{where}.{name}.initial", spec["initial"], f"a number within the bounds {spec['bounds']}")
+    schema.first_broken_rule([
+        (f"{where}.{name}.bounds", spec["bounds"], lower < upper and (lower > 0 or not spec["log"]),
+         "[lower, upper] with lower < upper (and lower > 0 for a log-scaled parameter)"),
+        (f"{where}.{name}.initial", spec["initial"], lower <= spec["initial"] <= upper,
+         f"a number within the bounds {spec['bounds']}"),
+    ])
     return Parameter(name, float(spec["initial"]), float(lower), float(upper), spec["log"], spec["description"],
                      spec["fixed"])
 

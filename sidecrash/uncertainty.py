@@ -26,7 +26,7 @@ from __future__ import annotations
 import copy
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -149,28 +149,17 @@ def central_values(inputs: InputSet) -> list[float]:
     return [float(_CENTRES[i.distribution](i.parameters)) for i in inputs.inputs]
 
 
-def _apply_path(node: Any, parts: Sequence[str], mode: str, value: float, target: str) -> int:
-    """Set or scale the values at a dotted path (``*``: every key or list entry); returns the count."""
-    if not parts:
-        raise InputError("uncertainty target", target, "a path that ends at a number")
+def _locations(node: Any, parts: Sequence[str]) -> Iterator[tuple[Any, Any]]:
+    """The (container, key or index) of every value at a dotted path (``*``: every key or list
+    entry; a list entry is chosen by its ``name``)."""
     head, rest = parts[0], parts[1:]
     if isinstance(node, list):
-        children = [c for c in node if isinstance(c, Mapping) and (head == "*" or c.get("name") == head)]
-        return sum(_apply_path(c, rest, mode, value, target) for c in children)
-    if not isinstance(node, dict):
-        return 0
-    keys = list(node) if head == "*" else ([head] if head in node else [])
-    count = 0
-    for key in keys:
-        if rest:
-            count += _apply_path(node[key], rest, mode, value, target)
-        else:
-            old = node[key]
-            if isinstance(old, bool) or not isinstance(old, (int, float)):
-                raise InputError("uncertainty target", target, "a path to numbers in the parameter set")
-            node[key] = float(old) * value if mode == "scale" else float(value)
-            count += 1
-    return count
+        for i, child in enumerate(node):
+            if isinstance(child, Mapping) and (head == "*" or child.get("name") == head):
+                yield from _locations(child, rest) if rest else [(node, i)]
+    elif isinstance(node, dict):
+        for key in list(node) if head == "*" else ([head] if head in node else []):
+            yield from _locations(node[key], rest) if rest else [(node, key)]
 
 
 def apply_sample(params: Mapping[str, Any], overrides: Mapping[str, Any], inputs: InputSet,
@@ -194,8 +183,16 @@ def apply_sample(params: Mapping[str, Any], overrides: Mapping[str, Any], inputs
         for target in item.targets:
             kind, _, path = target.partition(".")
             if kind == "params":
-                if _apply_path(p, path.split("."), item.mode, float(value), target) == 0:
-                    raise InputError(f"uncertainty input {item.name}", target, "a path to values of the parameter set")
+                found = list(_locations(p, path.split(".")))
+                schema.first_broken_rule([
+                    ("uncertainty target", target,
+                     all(not isinstance(c[k], bool) and isinstance(c[k], (int, float)) for c, k in found),
+                     "a path that ends at numbers in the parameter set"),
+                    (f"uncertainty input {item.name}", target, bool(found), "a path to values of the parameter set"),
+                ])
+                for container, key in found:
+                    old = container[key]
+                    container[key] = float(old) * float(value) if item.mode == "scale" else float(value)
             else:
                 section, _, key = path.partition(".")
                 old = base[section][key]
