@@ -192,18 +192,15 @@ def set_by_path(data: dict[str, Any], path: str, value: Any) -> None:
 
 def require_number(mapping: Mapping[str, Any], key: str, field: str, *, minimum: float | None = None,
                    exclusive: bool = True, default: float | None = None) -> float:
-    """Fetch ``mapping[key]`` as a finite float (:func:`sidecrash.schema.finite_number`),
-    checking a lower bound.
+    """Fetch ``mapping[key]`` as a finite float, checking a lower bound (by
+    :func:`sidecrash.schema.validate`: a JSON-schema number, finite and not a boolean).
 
     Raises :class:`InputError` naming ``field.key`` when it is missing, not a number or out of
     range.
     """
-    name = f"{field}.{key}" if field else key
-    if key not in mapping:
-        if default is not None:
-            return float(default)
-        raise InputError(name, None, "a number (missing)")
-    value = schema.finite_number(name, mapping[key])
-    if minimum is not None and not (value > minimum if exclusive else value >= minimum):
-        raise InputError(name, value, f"a number {'>' if exclusive else '>='} {minimum:g}")
-    return value
+    if key not in mapping and default is not None:
+        return float(default)
+    bound = {} if minimum is None else {"exclusiveMinimum" if exclusive else "minimum": minimum}
+    schema.validate(dict(mapping), {"required": [key], "properties": {key: {"type": "number", **bound}},
+                                    "x-allowed": "a number (missing)"}, field)
+    return float(mapping[key])

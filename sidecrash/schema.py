@@ -315,14 +315,9 @@ def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequenc
     (listing the valid keys). Returns a shallow copy as a dict.
     """
     keys = list(allowed)
-    if not isinstance(config, Mapping):
-        raise InputError(section, config, "a mapping with the keys: " + ", ".join(keys))
-    unknown = sorted(set(config) - set(keys))
-    if unknown:
-        raise InputError(f"{section}.{unknown[0]}", config[unknown[0]], "one of the keys: " + ", ".join(keys))
-    missing = [key for key in keys if key not in config]
-    if missing:
-        raise InputError(f"{section}.{missing[0]}", None, "a value (the key is required)")
+    exact = {"type": "object", "x-allowed": "a mapping with the keys: " + ", ".join(keys),
+             "allOf": [{"properties": {key: True for key in keys}, "required": keys, "additionalProperties": False}]}
+    validate(dict(config) if isinstance(config, Mapping) else config, exact, section)
     return dict(config)
 
 
