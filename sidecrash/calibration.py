@@ -186,12 +186,8 @@ def _target(entry: Mapping[str, Any], where: str) -> Target:
 def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
     """Load a calibration spec by name (``sidecrash/data/calibration/<name>.yaml``) or path,
     checked against :data:`SPEC_SCHEMA` (a violation is named ``<file>: <key>``)."""
-    path = Path(name_or_path)
-    if not path.suffix:
-        path = CALIBRATION_DIR / f"{name_or_path}.yaml"
-        if not path.exists():
-            names = sorted(p.stem for p in CALIBRATION_DIR.glob("*.yaml") if not p.stem.endswith("-prior"))
-            raise InputError("spec", str(name_or_path), "a calibration spec file or one of: " + ", ".join(names))
+    path = schema.bundled_path(name_or_path, CALIBRATION_DIR, "spec", "a calibration spec file",
+                               listed=sorted(p.stem for p in CALIBRATION_DIR.glob("*.yaml") if not p.stem.endswith("-prior")))
     data = read_yaml_file(path, "spec")
     schema.validate(data, SPEC_SCHEMA, f"{path.name}:")
     prior = str(data["prior"])
@@ -224,23 +220,29 @@ def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: M
     """
     out = copy.deepcopy(dict(params))
     v = dict(values)
+    # Every zone the fitted values act on needs its family (side) or factor (front) in the spec.
+    families = SPEC_SCHEMA["properties"]["side_zones"]["additionalProperties"]["enum"]
+    schema.first_broken_rule([
+        *((f"side_zones.{zone['name']}", spec.side_zones.get(zone["name"]), spec.side_zones.get(zone["name"]) in families,
+           "one of: " + ", ".join(families))
+          for zone in out["vehicles"]["struck"]["zones"] if "kappa_door_N_per_m2" in v),
+        *((f"front_zone_factors.{zone['name']}", None, zone["name"] in spec.front_zone_factors,
+           "a factor for every front zone")
+          for zone in out["vehicles"]["striking"]["zones"] if "kappa_front_N_per_m2" in v),
+    ])
     if "kappa_door_N_per_m2" in v:
         door = v["kappa_door_N_per_m2"]
         kappa = {"door": door, "rear_door": door * v["rear_door_ratio"], "pillar": door * v["pillar_ratio"]}
         c_p = v["progression_depth_m"]
         for zone in out["vehicles"]["struck"]["zones"]:
-            family = spec.side_zones.get(zone["name"])
-            if family not in kappa:
-                raise InputError(f"side_zones.{zone['name']}", family, "one of: " + ", ".join(kappa))
+            family = spec.side_zones[zone["name"]]
             b = _zone_width(zone, "side")
             zone["k1_N_per_m6"] = kappa[family] / (c_p * c_p * b * b)
             zone["k2_N_per_m4"] = 0.0
             zone["k3_N_per_m2"] = kappa[family]
     if "kappa_front_N_per_m2" in v:
         for zone in out["vehicles"]["striking"]["zones"]:
-            factor = spec.front_zone_factors.get(zone["name"])
-            if factor is None:
-                raise InputError(f"front_zone_factors.{zone['name']}", None, "a factor for every front zone")
+            factor = spec.front_zone_factors[zone["name"]]
             zone["k1_N_per_m6"] = 0.0
             zone["k2_N_per_m4"] = 0.0
             zone["k3_N_per_m2"] = v["kappa_front_N_per_m2"] * factor

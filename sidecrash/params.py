@@ -13,7 +13,6 @@ from pathlib import Path
 from typing import Any
 
 from . import schema
-from .errors import InputError
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -80,15 +79,8 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
     """
     if isinstance(name_or_path, Mapping):
         return copy.deepcopy(dict(name_or_path))
-    text = str(name_or_path)
-    path = Path(text)
-    if path.suffix in {".yaml", ".yml"} or path.exists():
-        data = _read_cached(path, "params")
-    else:
-        names = available_parameter_sets()
-        if text not in names:
-            raise InputError("params", text, "a parameter-set file or one of: " + ", ".join(names))
-        data = _read_cached(PARAMS_DIR / f"{text}.yaml", "params")
+    path = schema.bundled_path(name_or_path, PARAMS_DIR, "params", "a parameter-set file")
+    data = _read_cached(path, "params")
     data.setdefault("name", path.stem)
     if "base" in data:
         data = _with_base(data)

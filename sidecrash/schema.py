@@ -32,7 +32,7 @@ from .errors import InputError, excerpt
 
 __all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
            "dotted_path",
-           "with_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule",
+           "with_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule", "bundled_path",
            "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
@@ -75,6 +75,39 @@ def load_schema(name_or_path: str | Path) -> Mapping[str, Any]:
         if not path.is_file():
             raise InputError("schema", text, "one of: " + ", ".join(schema_names()))
     return _read_schema(str(path))
+
+
+def bundled_path(name_or_path: str | Path, folder: Path, field: str, what: str,
+                 listed: Sequence[str] | None = None) -> Path:
+    """The file of a document given by bundled name (``folder/<name>.yaml``) or by path.
+
+    A text ending in ``.yaml``/``.yml``, or naming an existing path, is a path; any other text
+    must be the stem of a file in ``folder``.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A bundled name (``"sedan-2001"``) or a file.
+    folder : Path
+        Folder of the bundled documents.
+    field, what : str
+        The field of the message and what a path would be (``"a parameter-set file"``).
+    listed : sequence of str, optional
+        The names the message lists (default: every bundled name).
+
+    Raises
+    ------
+    InputError
+        ``field: got <text>; allowed: <what> or one of: <names>`` for an unknown name.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    if path.suffix in {".yaml", ".yml"} or path.exists():
+        return path
+    names = sorted(p.stem for p in folder.glob("*.yaml"))
+    if text not in names:
+        raise InputError(field, text, f"{what} or one of: " + ", ".join(names if listed is None else listed))
+    return folder / f"{text}.yaml"
 
 
 def _is_finite_number(_checker: Any, value: Any) -> bool:

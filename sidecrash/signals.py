@@ -141,11 +141,15 @@ def _check_class(cfc_class, field: str = "cfc_class") -> int:
 
 
 def _series_problems(named: Mapping[str, object], arrays: dict[str, np.ndarray], *, min_samples: int,
-                     size_suffix: str, increasing: str | None) -> Iterator[tuple[str, object, str]]:
+                     size_suffix: str, increasing: str | None,
+                     min_count: tuple[str, int] | None) -> Iterator[tuple[str, object, str]]:
     """The rules of equally sampled signals as one table, broken ones yielded in order as
-    ``(field, value, allowed)``: every array 1-D and finite (stored in ``arrays``), all as long
-    as the first, at least ``min_samples`` samples, the array named ``increasing`` strictly
-    increasing."""
+    ``(field, value, allowed)``: at least ``min_count = (field, n)`` signals, every array 1-D
+    and finite (stored in ``arrays``), all as long as the first, at least ``min_samples``
+    samples, the array named ``increasing`` strictly increasing."""
+    if min_count is not None and len(named) < min_count[1]:
+        yield min_count[0], len(named), f"at least {min_count[1]} component signals"
+        return
     for name, values in named.items():
         try:
             arr = np.asarray(values, dtype=float)
@@ -171,12 +175,12 @@ def _series_problems(named: Mapping[str, object], arrays: dict[str, np.ndarray],
 
 
 def _checked_series(named: Mapping[str, object], *, min_samples: int = 0, size_suffix: str = "",
-                    increasing: str | None = None) -> list[np.ndarray]:
+                    increasing: str | None = None, min_count: tuple[str, int] | None = None) -> list[np.ndarray]:
     """The arrays of ``named`` (name -> values) as float arrays, or one :class:`InputError` for the
     first broken rule of :func:`_series_problems`."""
     arrays: dict[str, np.ndarray] = {}
     problem = next(_series_problems(named, arrays, min_samples=min_samples, size_suffix=size_suffix,
-                                    increasing=increasing), None)
+                                    increasing=increasing, min_count=min_count), None)
     if problem is not None:
         raise InputError(*problem)
     return list(arrays.values())
@@ -340,9 +344,8 @@ def resultant(*components) -> np.ndarray:
     ndarray, shape (n,)
         The resultant [unit of the components].
     """
-    if len(components) < 2:
-        raise InputError("components", len(components), "at least 2 component signals")
-    arrays = _checked_series({f"components[{i}]": c for i, c in enumerate(components)}, size_suffix=".size")
+    arrays = _checked_series({f"components[{i}]": c for i, c in enumerate(components)}, size_suffix=".size",
+                             min_count=("components", 2))
     return np.sqrt(np.sum(np.square(np.vstack(arrays)), axis=0))
 
 

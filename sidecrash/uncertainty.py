@@ -103,13 +103,7 @@ class InputSet:
 
 def load_inputs(name_or_path: str | Path = "sedan-2001") -> InputSet:
     """Load an input-uncertainty file by bundled name or path (checked by its schema)."""
-    text = str(name_or_path)
-    path = Path(text)
-    if not (path.suffix in {".yaml", ".yml"} or path.exists()):
-        names = sorted(p.stem for p in UNCERTAINTY_DIR.glob("*.yaml"))
-        if text not in names:
-            raise InputError("uncertainty.inputs", text, "an input-uncertainty file or one of: " + ", ".join(names))
-        path = UNCERTAINTY_DIR / f"{text}.yaml"
+    path = schema.bundled_path(name_or_path, UNCERTAINTY_DIR, "uncertainty.inputs", "an input-uncertainty file")
     data = read_yaml_file(path, "uncertainty.inputs")
     schema.validate(data, "uncertainty", "uncertainty.inputs")
     inputs = []
