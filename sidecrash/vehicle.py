@@ -17,7 +17,6 @@ import shapely
 
 from . import schema
 from .units import G_ACCEL_m_s2
-from .errors import InputError
 
 __all__ = [
     "Zone",
@@ -198,32 +197,25 @@ def _zone_from_params(spec: Mapping[str, Any], field: str, edge: str) -> Zone:
     poly = np.asarray(raw, dtype=float)
     poly = _ccw(poly)
     geom = shapely.Polygon(poly)
-    schema.first_broken_rule([
-        (f"{field}.polygon_m", raw, geom.is_valid and geom.area > 0, "a simple polygon with positive area"),
-        (f"{field}.polygon_m", raw, abs(geom.convex_hull.area - geom.area) <= _TILING_RTOL * geom.area,
-         "a convex polygon (the contact model needs convex zones)"),
-    ])
     k = [float(spec.get(key, ZONE_DEFAULTS[key])) for key in ("k1_N_per_m6", "k2_N_per_m4", "k3_N_per_m2")]
     lo, hi = poly.min(axis=0), poly.max(axis=0)
     # Width b runs along the contact edge: along v for a front zone, along u for a side zone.
     along, across = (1, 0) if edge == "front" else (0, 1)
     zone = Zone(name, str(spec.get("description", "")), poly, float(hi[along] - lo[along]),
                 float(hi[across] - lo[across]), *k)
-    _check_characteristic(zone, field)
-    return zone
-
-
-def _check_characteristic(zone: Zone, field: str) -> None:
-    """The loading curve must be positive and increasing on the zone's working range."""
+    # The loading curve must be positive and increasing on the zone's working range.
     p_max = zone.width_m * zone.depth_m
     p = np.linspace(0.0, p_max, 201)[1:]
     slope = 3 * zone.k1_N_per_m6 * p**2 + 2 * zone.k2_N_per_m4 * p + zone.k3_N_per_m2
-    if zone.k3_N_per_m2 < 0 or np.any(slope <= 0) or np.any(zone.force_N(p) <= 0):
-        raise InputError(
-            f"{field}.k1_N_per_m6/k2_N_per_m4/k3_N_per_m2",
-            [zone.k1_N_per_m6, zone.k2_N_per_m4, zone.k3_N_per_m2],
-            f"coefficients giving R(p) > 0 and dR/dp > 0 for 0 < p <= {p_max:.3g} m^2",
-        )
+    schema.first_broken_rule([
+        (f"{field}.polygon_m", raw, geom.is_valid and geom.area > 0, "a simple polygon with positive area"),
+        (f"{field}.polygon_m", raw, abs(geom.convex_hull.area - geom.area) <= _TILING_RTOL * geom.area,
+         "a convex polygon (the contact model needs convex zones)"),
+        (f"{field}.k1_N_per_m6/k2_N_per_m4/k3_N_per_m2", k,
+         not (zone.k3_N_per_m2 < 0 or np.any(slope <= 0) or np.any(zone.force_N(p) <= 0)),
+         f"coefficients giving R(p) > 0 and dR/dp > 0 for 0 < p <= {p_max:.3g} m^2"),
+    ])
+    return zone
 
 
 def _check_tiling(zones: Sequence[Zone], outline: np.ndarray, edge: str, field: str) -> None:
@@ -287,6 +279,8 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
                                      "elastic_fraction"))
     # Cross-field rules: the axles and the track fit the body.
     tyre = spec["tyre"]
+    names = [z["name"] for z in spec["zones"]]
+    compartment = spec.get("compartment_zones", names)
     schema.first_broken_rule([
         (f"{field}.wheelbase_m", wheelbase, wheelbase + overhang <= length,
          f"wheelbase + front overhang <= length ({length} m)"),
@@ -294,6 +288,8 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
         (f"{field}.track_m", track, track <= width, f"a value <= the width {width} m"),
         (f"{field}.tyre", tyre, tyre is None or tyre_allowed is None or tyre in tyre_allowed,
          "a tyre data set name: " + ", ".join(tyre_allowed or ())),
+        (f"{field}.compartment_zones", compartment, all(z in names for z in compartment),
+         "a non-empty list of zone names: " + ", ".join(names)),
     ])
     elastic_limit = float(spec["elastic_limit_m"]) if "elastic_limit_m" in spec else np.inf
     edge = spec["contact_edge"]
@@ -312,11 +308,7 @@ def _build_vehicle(spec: Mapping[str, Any], name: str, tyre_allowed: Sequence[st
     loads = np.array([front_share, front_share, 1 - front_share, 1 - front_share]) * weight / 2
 
     zones = tuple(_zone_from_params(z, f"{field}.zones", edge) for z in spec["zones"])
-    names = [z.name for z in zones]
     schema.require_unique(f"{field}.zones", names, "unique zone names")
     _check_tiling(zones, outline, edge, f"{field}.zones")
-    compartment = spec.get("compartment_zones", names)
-    if any(z not in names for z in compartment):
-        raise InputError(f"{field}.compartment_zones", compartment, "a non-empty list of zone names: " + ", ".join(names))
     return Vehicle(name, mass, inertia, length, width, outline, cg, wheels, loads, zones, edge, elastic, tyre,
                    crush_limit, elastic_limit, tuple(compartment))
