@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import shapely
 
-from . import energy, injury
+from . import energy, injury, schema
 from . import tyre as tyre_model
 from .collision import (CAR_A, CAR_B, N_BODY, OMEGA, PSI, VX, VY, X, Y, CollisionModel, StateLayout, TyreSet,
                         integrate_collision)
@@ -29,6 +29,9 @@ from .scenario import Scenario
 from .vehicle import Vehicle, rotation, vehicle_from_params
 
 __all__ = ["SimulationResult", "simulate", "build_model", "outline_polygons"]
+
+#: Schema of the two cars a collision takes (``$defs/collision_cars`` of the parameter-set schema).
+COLLISION_CARS_SCHEMA = schema.subschema("params", "collision_cars")
 
 _CARS = ("A", "B")
 
@@ -143,13 +146,9 @@ def build_model(scenario: Scenario) -> _Setup:
     """Build the cars, contact, tyres and initial state for a scenario (validates everything)."""
     params = load_parameter_set(scenario["params"])
     vehicles = params.get("vehicles")
-    if not isinstance(vehicles, Mapping) or set(vehicles) != {"striking", "struck"}:
-        raise InputError("vehicles", None if vehicles is None else sorted(vehicles), "the two entries striking and struck")
+    schema.validate(vehicles, COLLISION_CARS_SCHEMA, "vehicles")
     striking = vehicle_from_params(_override(vehicles["striking"], scenario["striking"]), "striking")
     struck = vehicle_from_params(_override(vehicles["struck"], scenario["struck"]), "struck")
-    if striking.contact_edge != "front" or struck.contact_edge != "side":
-        raise InputError("vehicles.*.contact_edge", [striking.contact_edge, struck.contact_edge],
-                         "front for the striking car and side for the struck car")
     check_model(scenario, striking, struck, dummy_from_params(params.get("dummy")) if scenario["occupant"]["enabled"] else None)
     side_sign = 1.0 if scenario["impact"]["side"] == "left" else -1.0
     if side_sign < 0:

@@ -25,13 +25,12 @@ import pandas as pd
 import shapely
 from matplotlib.figure import Figure
 
-from ..errors import InputError
 from ..units import M_PER_MM
 from .style import (CG_MARKER, CONTOUR_FRACTIONS, CRUSH_CMAP, DEFAULT_DPI, LINE_WIDTH, MIN_COVERED_FRACTION,
                     NO_DATA_ALPHA, NO_DATA_COLOUR, N_PER_KN, PERCENT, S_PER_MS, SIZE_ONE, SIZE_TOP_VIEW, SIZE_TWO,
                     THIN_LINE_WIDTH, TOP_VIEW_MARGIN_M, ZONE_ALPHA, ZONE_COLOURS, ZONE_LINESTYLES,
                     ZONE_MIN_SHARE, car_polygons, draw_polygon, mark_t_end, plt, pose, save_figure, saved_polygons,
-                    style_axes, time_ms, zones_of)
+                    style_axes, time_ms, zones_of, check_figure_names)
 
 __all__ = [
     "EXAMPLE_FIGURES",
@@ -354,9 +353,7 @@ def fig_top_view(polygons: Mapping[str, Mapping[str, Any]], timeseries: pd.DataF
 def plot_example(timeseries_path: str | Path, summary_path: str | Path, outputs: Mapping[str, str | Path],
                  dpi: int = DEFAULT_DPI) -> None:
     """Write the example-collision figures named in ``outputs`` (keys from :data:`EXAMPLE_FIGURES`)."""
-    unknown = sorted(set(outputs) - set(EXAMPLE_FIGURES))
-    if unknown:
-        raise InputError("outputs", unknown, "figure names from: " + ", ".join(EXAMPLE_FIGURES))
+    check_figure_names(outputs, EXAMPLE_FIGURES)
     timeseries = pd.read_parquet(timeseries_path)
     data = json.loads(Path(summary_path).read_text(encoding="utf-8"))
     summary = data["summary"]

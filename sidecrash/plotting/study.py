@@ -30,7 +30,7 @@ from ..errors import InputError
 from .style import (CROSSOVER_kJ, CURVE_POINTS, DEFAULT_DPI, EXPERIMENT_COLOUR, LINE_WIDTH, MARKER_SIZE, MASS_CMAP,
                     MODEL_CURVE_COLOUR, NO_DATA_ALPHA, NO_DATA_COLOUR, NO_DATA_LABEL, PERCENT, REFERENCE_COLOUR,
                     REFERENCE_LABEL_OFFSET, REFERENCE_MARKER, REFERENCE_MARKER_SIZE, RISK_FIGURE_HEIGHT, SIZE_ONE,
-                    SIZE_THREE, SIZE_TWO, THIN_LINE_WIDTH, ZONE_MIN_SHARE, plt, save_figure, style_axes, zones_of)
+                    SIZE_THREE, SIZE_TWO, THIN_LINE_WIDTH, ZONE_MIN_SHARE, plt, save_figure, style_axes, zones_of, check_figure_names)
 
 __all__ = [
     "STUDY_FIGURES",
@@ -362,9 +362,7 @@ def plot_study(simulations_path: str | Path, coefficients_path: str | Path, outp
     """
     from .. import literature
 
-    unknown = sorted(set(outputs) - set(STUDY_FIGURES))
-    if unknown:
-        raise InputError("outputs", unknown, "figure names from: " + ", ".join(STUDY_FIGURES))
+    check_figure_names(outputs, STUDY_FIGURES)
     simulations = pd.read_parquet(simulations_path)
     coefficients = riskfit.read_coefficients(coefficients_path)
     experiments = None if experiments_path is None else pd.read_parquet(experiments_path)

@@ -8,7 +8,7 @@ software stamp in the metadata), so an unchanged figure gives an unchanged file.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +30,7 @@ from ..errors import InputError  # noqa: E402
 from ..studyconfig import section_defaults  # noqa: E402
 
 __all__ = ["plt", "DEFAULT_DPI", "DEFAULT_PLOTS", "save_figure", "style_axes", "mark_t_end", "time_ms", "zones_of",
-           "pose", "draw_polygon", "car_polygons", "saved_polygons"]
+           "pose", "draw_polygon", "car_polygons", "saved_polygons", "check_figure_names"]
 
 #: Seconds per millisecond [s/ms] (time axes are in ms).
 S_PER_MS = 1.0e-3
@@ -228,3 +228,11 @@ def saved_polygons(data: Mapping[str, Any]) -> Mapping[str, Any]:
                          "the cars' polygons of the example run (sidecrash.simulation.outline_polygons) in its "
                          "summary JSON; re-run simulate_example")
     return polygons
+
+
+def check_figure_names(outputs: Mapping[str, Any], figures: Sequence[str]) -> None:
+    """Refuse figure names of ``outputs`` (name -> file) that ``figures`` does not know: one
+    :class:`~sidecrash.errors.InputError` naming ``outputs``, the unknown names and the known ones."""
+    unknown = sorted(set(outputs) - set(figures))
+    if unknown:
+        raise InputError("outputs", unknown, "figure names from: " + ", ".join(figures))

@@ -58,6 +58,22 @@ else:
         striking: {$ref: "#/$defs/vehicle"}
         struck: {$ref: "#/$defs/vehicle"}
 $defs:
+  collision_cars:
+    description: >-
+      The cars of a collision as sidecrash.simulation.build_model takes them (a file's or a
+      mapping's vehicles): exactly striking and struck, the striking car deforming at its front,
+      the struck car at its side.
+    type: object
+    required: [striking, struck]
+    additionalProperties: false
+    x-allowed: the two entries striking and struck
+    properties:
+      striking:
+        properties:
+          contact_edge: {const: front, x-allowed: "front (the striking car deforms at its front, the struck car at its side)"}
+      struck:
+        properties:
+          contact_edge: {const: side, x-allowed: "side (the striking car deforms at its front, the struck car at its side)"}
   vehicle:
     description: One complete car.
     allOf:
