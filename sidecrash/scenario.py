@@ -47,22 +47,23 @@ def _insert(nested: dict[str, Any], key: str, value: Any) -> None:
     of ``nested`` in place; a key given twice, or given both as a value and as a section of
     keys, is refused (no silent "last one wins")."""
     parts = key.replace("__", ".").split(".")
-    if any(not part for part in parts):
-        raise InputError(key, value, "SECTION.KEY with non-empty names, e.g. striking.speed_kmh")
-    node = nested
-    for depth, part in enumerate(parts[:-1]):
-        here = ".".join(parts[: depth + 1])
+    node, taken = nested, None  # taken: (a section of the key already given a value, that value)
+    for depth, part in enumerate(parts[:-1] if all(parts) else []):
         child = node.get(part, {})
         if not isinstance(child, Mapping):
-            raise InputError(key, value, f"either {here} or its keys, not both ({here} is already given "
-                                         f"the value {excerpt(child)})")
+            taken = (".".join(parts[: depth + 1]), child)
+            break
         node[part] = child = dict(child)
         node = child
     last = parts[-1]
-    if last in node:
-        what = "the section" if isinstance(node[last], Mapping) else "the value"
-        raise InputError(key, value, f"one value per key ({'.'.join(parts)} is already given {what} "
-                                     f"{excerpt(node[last])})")
+    given = "" if taken or last not in node else (
+        f"{'the section' if isinstance(node[last], Mapping) else 'the value'} {excerpt(node[last])}")
+    schema.first_broken_rule([
+        (key, value, all(parts), "SECTION.KEY with non-empty names, e.g. striking.speed_kmh"),
+        (key, value, taken is None,
+         taken and f"either {taken[0]} or its keys, not both ({taken[0]} is already given the value {excerpt(taken[1])})"),
+        (key, value, not given, f"one value per key ({'.'.join(parts)} is already given {given})"),
+    ])
     node[last] = value
 
 
