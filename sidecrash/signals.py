@@ -45,7 +45,7 @@ from scipy.integrate import cumulative_trapezoid
 from scipy.signal import filtfilt
 
 from .errors import InputError
-from .schema import finite_number
+from .schema import finite_number, first_broken_rule
 
 __all__ = [
     "CFC_CLASSES",
@@ -398,17 +398,17 @@ def delta_v(t_s, a_m_s2, *, t_start_s: float | None = None, t_end_s: float | Non
     float
         Velocity change [m/s].
     """
-    if mode not in DELTA_V_MODES:
-        raise InputError("mode", mode, "one of: " + ", ".join(DELTA_V_MODES))
     t, a = time_series(t_s, {"a_m_s2": a_m_s2}, min_samples=0, size_suffix=".size")
     lo = t[0] if t_start_s is None and t.size else t_start_s
     hi = t[-1] if t_end_s is None and t.size else t_end_s
     window = (math.isfinite(lo) and math.isfinite(hi) and lo < hi) if lo is not None and hi is not None else False
     inside = (t >= lo) & (t <= hi) if window else np.zeros(t.size, dtype=bool)
-    if np.count_nonzero(inside) < 2:
-        span = f"[{t[0]!r}, {t[-1]!r}] s" if t.size else "the record (empty)"
-        raise InputError("t_start_s, t_end_s", (t_start_s, t_end_s),
-                         f"finite times t_start_s < t_end_s holding at least 2 samples of {span}")
+    span = f"[{t[0]!r}, {t[-1]!r}] s" if t.size else "the record (empty)"
+    first_broken_rule([
+        ("mode", mode, mode in DELTA_V_MODES, "one of: " + ", ".join(DELTA_V_MODES)),
+        ("t_start_s, t_end_s", (t_start_s, t_end_s), np.count_nonzero(inside) >= 2,
+         f"finite times t_start_s < t_end_s holding at least 2 samples of {span}"),
+    ])
     v = integrate(t[inside], a[inside])
     if mode == "end":
         return float(v[-1])
