@@ -99,3 +99,20 @@ def test_paths_and_require_number():
         with pytest.raises(InputError) as info:
             params.require_number(mapping, "k", "f", **kwargs)
         assert (info.value.field, info.value.allowed) == ("f.k", allowed)
+
+
+@pytest.mark.parametrize("edit, field", [
+    (lambda v: v["struck"].update(contact_edge="front"), "vehicles.struck.contact_edge"),
+    (lambda v: v.pop("striking"), "vehicles.striking"),
+    (lambda v: v.update(third={}), "vehicles.third"),
+])
+def test_collision_needs_a_striking_front_and_a_struck_side(edit, field):
+    from sidecrash import Scenario
+    from sidecrash.simulation import build_model
+
+    data = params.load_parameter_set("sedan-2001")
+    edit(data["vehicles"])
+    with pytest.raises(InputError) as info:
+        build_model(Scenario.default(params=data))
+    assert info.value.field == field
+    assert "striking" in info.value.allowed

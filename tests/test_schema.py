@@ -245,3 +245,24 @@ def test_broken_copy_is_refused_naming_the_field(path, name, where, value, field
     error = _message(doc, name, f"{path.name}:")
     assert error.field == f"{path.name}: {field}"
     assert "\n" not in str(error)
+
+
+def test_first_broken_rule_names_the_first_broken_one():
+    schema.first_broken_rule([("a", 1, True, "anything")])
+    with pytest.raises(InputError) as info:
+        schema.first_broken_rule([("a", 1, True, "x"), ("b", 2, False, "a number > 2"), ("c", 3, False, "other")])
+    assert (info.value.field, info.value.value, info.value.allowed) == ("b", 2, "a number > 2")
+
+
+def test_bundled_path_takes_a_name_or_a_file(tmp_path):
+    (tmp_path / "one.yaml").write_text("{}\n", encoding="utf-8")
+    (tmp_path / "two-prior.yaml").write_text("{}\n", encoding="utf-8")
+    assert schema.bundled_path("one", tmp_path, "f", "a file") == tmp_path / "one.yaml"
+    assert schema.bundled_path("two-prior", tmp_path, "f", "a file", listed=["one"]) == tmp_path / "two-prior.yaml"
+    assert schema.bundled_path("elsewhere.yml", tmp_path, "f", "a file") == Path("elsewhere.yml")
+    with pytest.raises(InputError) as info:
+        schema.bundled_path("three", tmp_path, "f", "a file", listed=["one"])
+    assert (info.value.field, info.value.value, info.value.allowed) == ("f", "three", "a file or one of: one")
+    with pytest.raises(InputError) as info:
+        schema.bundled_path("../one", tmp_path / "sub", "f", "a file")
+    assert info.value.allowed == "a file or one of: "
