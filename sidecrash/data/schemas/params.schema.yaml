@@ -1,7 +1,8 @@
 # JSON Schema (2020-12) of a parameter set (sidecrash/data/params/<name>.yaml), read by
 # sidecrash.params.load_parameter_set; one car of it (vehicles.<car>) is checked against
-# $defs/vehicle by sidecrash.vehicle.vehicle_from_params. A derived set (key `base`) gives only
-# the values it replaces. What a schema cannot say stays in Python: zone geometry (convex,
+# $defs/vehicle by sidecrash.vehicle.vehicle_from_params, its dummy against $defs/dummy by
+# sidecrash.occupant.dummy_from_params, its two cars against $defs/collision_cars by
+# sidecrash.simulation.build_model. A derived set (key `base`) gives only the values it replaces. What a schema cannot say stays in Python: zone geometry (convex,
 # inside the outline, tiling the contact edge), the loading curve rising, the axle layout
 # fitting the body, compartment zones naming existing zones.
 $schema: https://json-schema.org/draft/2020-12/schema
