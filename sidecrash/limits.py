@@ -280,6 +280,10 @@ def check_model(scenario, striking, struck, solids: Mapping[str, Any] | None = N
         ("solver.time_step_s", dt, not memory > MAX_RUN_MEMORY_BYTES,
          f"a step >= {smallest:.3g} s for t_max_s = {t_max:g} s: this one needs about "
          f"{memory / 2**30:.3g} GiB of time histories (at most {MAX_RUN_MEMORY_BYTES / 2**30:g} GiB)"),
+        ("impact.initial_gap_m", gap, not (gap > 0 and gap > latest_m),
+         f"a gap <= {latest_m:.3g} m: the striking car closes it at {closing_m_s:.3g} m/s and "
+         f"contact must begin within the first {MAX_CONTACT_START_FRACTION:g} of "
+         f"t_max_s = {t_max:g} s"),
     ])
     curves = scenario["occupant"]["risk_curves"]
     if solids is not None and curves is not None:
@@ -290,12 +294,6 @@ def check_model(scenario, striking, struck, solids: Mapping[str, Any] | None = N
         except InputError as exc:
             where = "" if exc.field == "curves file" else f" ({exc.field})"
             raise InputError(f"occupant.risk_curves{where}", exc.value, exc.allowed) from None
-    first_broken_rule([
-        ("impact.initial_gap_m", gap, not (gap > 0 and gap > latest_m),
-         f"a gap <= {latest_m:.3g} m: the striking car closes it at {closing_m_s:.3g} m/s and "
-         f"contact must begin within the first {MAX_CONTACT_START_FRACTION:g} of "
-         f"t_max_s = {t_max:g} s"),
-    ])
 
 
 def collision_happened(summary: Mapping[str, Any]) -> bool:
