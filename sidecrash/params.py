@@ -13,7 +13,6 @@ from pathlib import Path
 from typing import Any
 
 from . import schema
-from .errors import InputError
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -80,15 +79,8 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
     """
     if isinstance(name_or_path, Mapping):
         return copy.deepcopy(dict(name_or_path))
-    text = str(name_or_path)
-    path = Path(text)
-    if path.suffix in {".yaml", ".yml"} or path.exists():
-        data = _read_cached(path, "params")
-    else:
-        names = available_parameter_sets()
-        if text not in names:
-            raise InputError("params", text, "a parameter-set file or one of: " + ", ".join(names))
-        data = _read_cached(PARAMS_DIR / f"{text}.yaml", "params")
+    path = schema.bundled_path(name_or_path, PARAMS_DIR, "params", "a parameter-set file")
+    data = _read_cached(path, "params")
     data.setdefault("name", path.stem)
     if "base" in data:
         data = _with_base(data)
@@ -192,18 +184,15 @@ def set_by_path(data: dict[str, Any], path: str, value: Any) -> None:
 
 def require_number(mapping: Mapping[str, Any], key: str, field: str, *, minimum: float | None = None,
                    exclusive: bool = True, default: float | None = None) -> float:
-    """Fetch ``mapping[key]`` as a finite float (:func:`sidecrash.schema.finite_number`),
-    checking a lower bound.
+    """Fetch ``mapping[key]`` as a finite float, checking a lower bound (by
+    :func:`sidecrash.schema.validate`: a JSON-schema number, finite and not a boolean).
 
     Raises :class:`InputError` naming ``field.key`` when it is missing, not a number or out of
     range.
     """
-    name = f"{field}.{key}" if field else key
-    if key not in mapping:
-        if default is not None:
-            return float(default)
-        raise InputError(name, None, "a number (missing)")
-    value = schema.finite_number(name, mapping[key])
-    if minimum is not None and not (value > minimum if exclusive else value >= minimum):
-        raise InputError(name, value, f"a number {'>' if exclusive else '>='} {minimum:g}")
-    return value
+    if key not in mapping and default is not None:
+        return float(default)
+    bound = {} if minimum is None else {"exclusiveMinimum" if exclusive else "minimum": minimum}
+    schema.validate(dict(mapping), {"required": [key], "properties": {key: {"type": "number", **bound}},
+                                    "x-allowed": "a number (missing)"}, field)
+    return float(mapping[key])

@@ -32,7 +32,8 @@ from .errors import InputError, excerpt
 
 __all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
            "dotted_path",
-           "with_defaults", "defaults", "require_keys", "require_unique", "finite_number"]
+           "with_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule", "bundled_path",
+           "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
 SCHEMA_DIR = Path(__file__).resolve().parent / "data" / "schemas"
@@ -74,6 +75,39 @@ def load_schema(name_or_path: str | Path) -> Mapping[str, Any]:
         if not path.is_file():
             raise InputError("schema", text, "one of: " + ", ".join(schema_names()))
     return _read_schema(str(path))
+
+
+def bundled_path(name_or_path: str | Path, folder: Path, field: str, what: str,
+                 listed: Sequence[str] | None = None) -> Path:
+    """The file of a document given by bundled name (``folder/<name>.yaml``) or by path.
+
+    A text ending in ``.yaml``/``.yml``, or naming an existing path, is a path; any other text
+    must be the stem of a file in ``folder``.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A bundled name (``"sedan-2001"``) or a file.
+    folder : Path
+        Folder of the bundled documents.
+    field, what : str
+        The field of the message and what a path would be (``"a parameter-set file"``).
+    listed : sequence of str, optional
+        The names the message lists (default: every bundled name).
+
+    Raises
+    ------
+    InputError
+        ``field: got <text>; allowed: <what> or one of: <names>`` for an unknown name.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    if path.suffix in {".yaml", ".yml"} or path.exists():
+        return path
+    names = sorted(p.stem for p in folder.glob("*.yaml"))
+    if text not in names:
+        raise InputError(field, text, f"{what} or one of: " + ", ".join(names if listed is None else listed))
+    return folder / f"{text}.yaml"
 
 
 def _is_finite_number(_checker: Any, value: Any) -> bool:
@@ -314,14 +348,9 @@ def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequenc
     (listing the valid keys). Returns a shallow copy as a dict.
     """
     keys = list(allowed)
-    if not isinstance(config, Mapping):
-        raise InputError(section, config, "a mapping with the keys: " + ", ".join(keys))
-    unknown = sorted(set(config) - set(keys))
-    if unknown:
-        raise InputError(f"{section}.{unknown[0]}", config[unknown[0]], "one of the keys: " + ", ".join(keys))
-    missing = [key for key in keys if key not in config]
-    if missing:
-        raise InputError(f"{section}.{missing[0]}", None, "a value (the key is required)")
+    exact = {"type": "object", "x-allowed": "a mapping with the keys: " + ", ".join(keys),
+             "allOf": [{"properties": {key: True for key in keys}, "required": keys, "additionalProperties": False}]}
+    validate(dict(config) if isinstance(config, Mapping) else config, exact, section)
     return dict(config)
 
 
@@ -332,14 +361,28 @@ def require_unique(name: str, values: Sequence[Any], allowed: str) -> None:
         raise InputError(name, list(values), allowed)
 
 
+def first_broken_rule(rules: Sequence[tuple[str, Any, bool, str]]) -> None:
+    """Refuse the first rule of a table that does not hold: one :class:`InputError` naming its
+    field, its value and what is allowed.
+
+    Parameters
+    ----------
+    rules : sequence of (field, value, holds, allowed)
+        The cross-field rules of one check, in the order they are reported (``holds`` False:
+        the rule is broken).
+    """
+    for field, value, holds, allowed in rules:
+        if not holds:
+            raise InputError(field, value, allowed)
+
+
 def finite_number(name: str, value: Any, *, positive: bool = False, unit: str = "") -> float:
     """``value`` as a finite float (and > 0 with ``positive``), else one :class:`InputError`
     naming ``name``; booleans are not numbers (numpy scalars are). ``unit`` is added to the
     allowed text (``a finite number > 0 [s]``)."""
     suffix = (" > 0" if positive else "") + (f" [{unit}]" if unit else "")
-    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating))
-            or not math.isfinite(value)):
-        raise InputError(name, value, "a finite number" + suffix)
-    if positive and not value > 0:
-        raise InputError(name, value, "a number" + suffix)
+    number = (not isinstance(value, (bool, np.bool_)) and isinstance(value, (int, float, np.integer, np.floating))
+              and math.isfinite(value))
+    if not (number and (value > 0 or not positive)):
+        raise InputError(name, value, ("a number" if number else "a finite number") + suffix)
     return float(value)
