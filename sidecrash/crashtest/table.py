@@ -14,6 +14,7 @@ then every cell is checked against its column (:func:`metrics_table`).
 from __future__ import annotations
 
 import csv
+import functools
 import math
 import os
 import re
@@ -26,10 +27,11 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputError
+from ..schema import violation
 from ..yamlio import read_yaml_document
 from .metrics import METRIC_COLUMNS, TEXT_COLUMNS
 
-__all__ = ["metrics_table", "parse_csv", "parse_yaml", "TABLE_SUFFIXES"]
+__all__ = ["metrics_table", "parse_csv", "parse_yaml", "row_schema", "TABLE_SUFFIXES"]
 
 #: File suffixes read by :func:`metrics_table`.
 TABLE_SUFFIXES = MappingProxyType({".csv": "csv", ".yaml": "yaml", ".yml": "yaml"})
@@ -91,36 +93,67 @@ def _number(raw: Any) -> float | None:
         return None
 
 
-def _cell(path: Path, line: int, column: str, kind: str, raw: Any) -> Any:
-    """Convert and check one cell: what is allowed is decided once, and a bad cell is one error."""
-    where = f"{path}:{line}: column {column!r}"
+def _number_schema(kind: str, unit: str, minimum: float | None, maximum: float | None,
+                   what: str = "a finite number") -> dict[str, Any]:
+    """Schema of one numeric cell: type, range and one ``x-allowed`` text saying all of it
+    (range, unit [in the name], empty allowed), so every violation reads the same."""
+    node: dict[str, Any] = {"type": kind}
+    bounds = []
+    if minimum is not None:
+        node["minimum"] = minimum
+        bounds.append(f">= {minimum:g}")
+    if maximum is not None:
+        node["maximum"] = maximum
+        bounds.append(f"<= {maximum:g}")
+    noun = "a whole number" if kind == "integer" else what
+    unit_text = f" [{unit}]" if unit else ""
+    hint = f" (unit {unit} is in the column name; write the value without a unit)" if unit else ""
+    node["x-allowed"] = f"{noun} {' and '.join(bounds)}{unit_text}".replace("  ", " ").rstrip() + " or an empty cell" + hint
+    return node
+
+
+@functools.lru_cache(maxsize=1)
+def row_schema() -> Mapping[str, Any]:
+    """JSON schema of one row of a metrics table (cells converted: numbers as floats, empty
+    numeric cells left out, texts as str), generated from :data:`METRIC_COLUMNS` and
+    :data:`TEXT_COLUMNS`; checked by :func:`sidecrash.schema.violation` once per row.
+
+    Returns
+    -------
+    Mapping
+        ``properties`` per named column (numbers with their range [unit of the name]),
+        ``patternProperties`` for ``P_<region>_AIS<n>`` (fractions 0..1 [-]) and
+        ``W_DB_<zone>_kJ`` (>= 0 [kJ]), ``source`` required and non-empty.
+    """
+    properties: dict[str, Any] = {
+        name: _number_schema("integer" if name in _INTEGER_COLUMNS else "number", col.unit,
+                             col.minimum, col.maximum)
+        for name, col in METRIC_COLUMNS.items()}
+    properties.update({name: {"type": "string"} for name in TEXT_COLUMNS})
+    properties["source"] = {"type": "string", "minLength": 1,
+                            "x-allowed": "a non-empty provenance (who published the numbers)"}
+    risk = {**_number_schema("number", "", 0.0, 1.0),
+            "x-allowed": "a probability 0 <= P <= 1 (a fraction, not %) or an empty cell"}
+    return {
+        "type": "object",
+        "x-allowed": "a 'source' entry in every row (provenance)",
+        "required": ["source"],
+        "properties": properties,
+        "patternProperties": {_RISK_RE.pattern: risk,
+                              _ZONE_WORK_RE.pattern: _number_schema("number", "kJ", 0.0, None, "a work")},
+    }
+
+
+def _convert(kind: str, raw: Any) -> Any:
+    """One cell as the row schema reads it: a text stripped (``""`` when empty), a number as a
+    float, an empty numeric cell NaN, anything else unchanged (the schema then refuses it)."""
     empty = raw is None or (isinstance(raw, str) and raw.strip() == "")
     if kind == "text":
-        if column == "source" and empty:
-            raise InputError(where, raw, "a non-empty provenance (who published the numbers)")
         return "" if empty else str(raw).strip()
     if empty:
         return NAN
     x = _number(raw)
-    spec = METRIC_COLUMNS.get(column)
-    if x is None:
-        unit = spec.unit if spec is not None else ("kJ" if kind == "zone" else "-")
-        allowed = "a number" if isinstance(raw, (bool, np.bool_)) else (
-            f"a number (unit {unit} is in the column name; write the value without a unit)")
-    elif not math.isfinite(x):
-        allowed = "a finite number or an empty cell"
-    elif kind == "risk":
-        allowed = None if 0.0 <= x <= 1.0 else "a probability 0 <= P <= 1 (a fraction, not %)"
-    elif kind == "zone":
-        allowed = None if x >= 0.0 else "a work >= 0 [kJ]"
-    else:
-        unit = f" [{spec.unit}]" if spec.unit else ""
-        allowed = (f"a number >= {spec.minimum:g}{unit}" if spec.minimum is not None and x < spec.minimum
-                   else f"a number <= {spec.maximum:g}{unit}" if spec.maximum is not None and x > spec.maximum
-                   else "an integer" if column in _INTEGER_COLUMNS and x != int(x) else None)
-    if allowed is not None:
-        raise InputError(where, raw, allowed)
-    return x
+    return raw if x is None else x
 
 
 def parse_csv(path: Path, text: str) -> tuple[list[str], int, list[tuple[int, list[str]]]]:
@@ -230,11 +263,13 @@ def metrics_table(path: str | os.PathLike) -> pd.DataFrame:
         for col in entry:
             if col not in kinds:
                 kinds[col] = _column_kind(p, lines.get(col, lines[""]), col)
-        if "source" not in entry:
-            raise InputError(f"{p}:{lines['']}: column 'source'", None,
-                             "a 'source' entry in every row (provenance)")
-        records.append({col: _cell(p, lines.get(col, lines[""]), col, kinds[col], raw)
-                        for col, raw in entry.items()})
+        record = {col: _convert(kinds[col], raw) for col, raw in entry.items()}
+        found = violation({col: x for col, x in record.items()
+                           if not (isinstance(x, float) and math.isnan(x))}, row_schema())
+        if found is not None:
+            col = str(found.path[0]) if found.path else "source"
+            raise InputError(f"{p}:{lines.get(col, lines[''])}: column {col!r}", entry.get(col), found.allowed)
+        records.append(record)
     frame = pd.DataFrame(records, columns=columns)
     units = {}
     for col in columns:

@@ -90,3 +90,18 @@ def test_metrics_table_yaml(tmp_path):
         table.metrics_table(write_file(tmp_path, "table.txt", "source\nx\n"))
 
 
+
+
+def test_row_schema_agrees_with_metric_columns():
+    """The row schema is generated from METRIC_COLUMNS/TEXT_COLUMNS: same names, ranges, units."""
+    from sidecrash.crashtest.metrics import METRIC_COLUMNS, TEXT_COLUMNS
+
+    schema = table.row_schema()
+    props = schema["properties"]
+    assert set(props) == {*METRIC_COLUMNS, *TEXT_COLUMNS}
+    for name, col in METRIC_COLUMNS.items():
+        assert props[name].get("minimum") == col.minimum
+        assert props[name].get("maximum") == col.maximum
+        if col.unit:
+            assert f"[{col.unit}]" in props[name]["x-allowed"]
+    assert schema["required"] == ["source"]
