@@ -12,7 +12,16 @@ import argparse
 from pathlib import Path
 
 from ..crashtest import fetch
-from ..errors import InputError
+from ..schema import validate
+
+#: Ranges of the numeric options (argparse's ``type=`` gives the type; the range is here, once).
+OPTIONS_SCHEMA = {
+    "type": "object",
+    "properties": {
+        "--retries": {"type": "integer", "minimum": 0, "x-allowed": "an integer >= 0"},
+        "--timeout-s": {"type": "number", "exclusiveMinimum": 0, "x-allowed": "a time > 0 [s]"},
+    },
+}
 
 __all__ = ["register", "run"]
 
@@ -80,10 +89,7 @@ def run(args: argparse.Namespace) -> int:
     numbers = [fetch.parse_test_number(text, f"test number {k + 1}")
                for k, text in enumerate(args.tests)]
     fetch.base_url(args.base_url)  # a bad --base-url or $SIDECRASH_NHTSA_BASE_URL: stop now
-    if args.retries < 0:
-        raise InputError("--retries", args.retries, "an integer >= 0")
-    if not args.timeout_s > 0:
-        raise InputError("--timeout-s", args.timeout_s, "a time > 0 [s]")
+    validate({"--retries": args.retries, "--timeout-s": args.timeout_s}, OPTIONS_SCHEMA, "")
     for number in dict.fromkeys(numbers):
         cached = fetch.test_folder(number, args.fmt, args.cache).is_dir()
         folder = fetch.fetch_test(number, args.fmt, cache=args.cache, base=args.base_url,

@@ -46,6 +46,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..schema import validate
 from ..params import load_parameter_set
 from ..units import J_PER_KJ, M_PER_MM
 from ..vehicle import Vehicle, vehicle_from_params
@@ -92,11 +93,8 @@ CRASH3_KEYS = ("A_N_per_m", "B_N_per_m2", "G_N", "source")
 
 def checked_elastic_fraction(value: Any, field_name: str = "elastic_fraction") -> float:
     """An elastic fraction 0 <= e < 1 [-] (share of the maximum crush recovered on unloading)."""
-    x = finite(field_name, value, minimum=0.0)
-    if x >= 1.0:
-        raise InputError(field_name, value, "a number 0 <= e < 1 (share of the maximum crush "
-                                            "recovered on unloading)")
-    return x
+    return finite(field_name, value, minimum=0.0, maximum=1.0, exclusive_maximum=True,
+                  allowed="a number 0 <= e < 1 (share of the maximum crush recovered on unloading)")
 
 # ---------------------------------------------------------------------------------------------
 # Crush profiles and deformation work
@@ -466,14 +464,9 @@ def profile_from_spec(spec: Mapping[str, Any], where: str = "crush",
     The configuration's ``options.crush`` and the command line's ``--crush-mm`` /
     ``--crush-width-m`` are read with it; errors are named ``where.<key>``.
     """
-    unknown = sorted(str(k) for k in set(spec) - set(CRUSH_PROFILE_KEYS))
-    if unknown:
-        raise InputError(f"{where}.{unknown[0]}", spec[unknown[0]],
-                         "one of the keys: " + ", ".join(CRUSH_PROFILE_KEYS))
-    depths = [k for k in ("crush_mm", "crush_m") if spec.get(k) is not None]
-    if len(depths) != 1 or spec.get("width_m") is None or not isinstance(spec[depths[0]], (list, tuple)):
-        raise InputError(where, dict(spec), "exactly one of crush_mm [mm] or crush_m [m] (a list of depths, "
-                                            "C1 foremost), and width_m [m]")
+    given = {k: list(v) if isinstance(v, tuple) else v for k, v in spec.items() if v is not None}
+    validate(given, "crush_profile", where)
+    depths = [k for k in ("crush_mm", "crush_m") if k in given]
     values = spec[depths[0]]
     centre = spec.get("centre_u_m", 0.0)
     text = str(spec.get("source", source))

@@ -287,24 +287,27 @@ class _Header:
 
     def check(self, ok: bool, name: str, value: Any, allowed: str) -> None:
         """The one error of a header line: unless ``ok``, one InputError naming the file, the
-        line of ``name`` and ``name``."""
+        line of ``name`` (when the file has it) and ``name``."""
         if not ok:
-            raise InputError(f"{self.path}:{self.line(name)}: {name}", value, allowed)
+            line = self.line(name)
+            raise InputError(f"{self.path}{'' if line is None else f':{line}'}: {name}", value, allowed)
 
     def number(self, name: str, *, integer: bool = False, required: bool = False):
+        """The value of line ``name`` as a finite number (an int with ``integer``), None when the
+        line is absent and not ``required``; else one error by :meth:`check`."""
         text = self.get(name)
-        where = f"{self.path}:{self.line(name) or '?'}: {name}"
-        if text is None:
-            if required:
-                raise InputError(f"{self.path}: {name}", None, "a value (the line is required)")
-            return None
         try:
-            value = float(text)
+            value = None if text is None else float(text)
         except ValueError:
             value = None
-        if value is None or not math.isfinite(value) or (integer and value != int(value)):
-            raise InputError(where, text, "an integer" if integer else "a number" if value is None
-                             else "a finite number")
+        good = value is not None and math.isfinite(value) and not (integer and value != int(value))
+        rules = ((text is not None or not required, "a value (the line is required)"),
+                 (text is None or good, "an integer" if integer else "a number" if value is None
+                  else "a finite number"))
+        for ok, allowed in rules:
+            self.check(ok, name, text, allowed)
+        if text is None:
+            return None
         return int(value) if integer else value
 
 

@@ -328,12 +328,12 @@ def seat_code(seat: Any) -> str:
 
 
 def finite(field_name: str, value: Any, *, minimum: float | None = None,
-           exclusive: bool = False, maximum: float | None = None, unit: str = "",
-           allowed: str | None = None) -> float:
+           exclusive: bool = False, maximum: float | None = None, exclusive_maximum: bool = False,
+           unit: str = "", allowed: str | None = None) -> float:
     """``value`` as a finite float within the bounds, or one :class:`InputError` naming
     ``field_name``, the value and the range (booleans and None are not numbers).
 
-    ``exclusive`` makes the lower bound strict; the upper bound is inclusive; ``allowed``
+    ``exclusive`` makes the lower bound strict, ``exclusive_maximum`` the upper one; ``allowed``
     replaces the generated text of what is allowed (to say what the number is).  This is the
     one range check of the crash-test modules (crush depths [m], widths [m], masses [kg],
     times [s]).
@@ -342,7 +342,7 @@ def finite(field_name: str, value: Any, *, minimum: float | None = None,
     if minimum is not None:
         bounds.append(f"{'>' if exclusive else '>='} {minimum:g}")
     if maximum is not None:
-        bounds.append(f"<= {maximum:g}")
+        bounds.append(f"{'<' if exclusive_maximum else '<='} {maximum:g}")
     if allowed is None:
         allowed = "a finite number" + (" " + " and ".join(bounds) if bounds else "") + (
             f" [{unit}]" if unit else "")
@@ -354,7 +354,7 @@ def finite(field_name: str, value: Any, *, minimum: float | None = None,
             pass
     inside = (math.isfinite(x)
               and (minimum is None or (x > minimum if exclusive else x >= minimum))
-              and (maximum is None or x <= maximum))
+              and (maximum is None or (x < maximum if exclusive_maximum else x <= maximum)))
     if not inside:
         raise InputError(field_name, value, allowed)
     return x

@@ -259,25 +259,22 @@ def parse_headers(path: Path) -> tuple[dict, dict | None, dict, _UdsCurve]:
             f"{UDS_TAG_CURVE!r}" + ("" if cmp2 else f" or {UDS_TAG_CMP2!r}"))
     curve = _decode_record(curve_raw, UDS_CURVE_LAYOUT, numform)
     nfp, nlp = curve["NFP"], curve["NLP"]
-    if not _plausible_index_pair(nfp, nlp):
-        swap_nfp = _uds_int(curve_raw[slice(*_span(UDS_CURVE_LAYOUT, "NFP"))], numform, True)
-        swap_nlp = _uds_int(curve_raw[slice(*_span(UDS_CURVE_LAYOUT, "NLP"))], numform, True)
-        hint = ""
-        if _plausible_index_pair(swap_nfp, swap_nlp):
-            hint = (f"; the other byte order gives NFP={swap_nfp}, NLP={swap_nlp}: the byte "
-                    "order does not match NUMFORM")
-        raise InputError(_record_where(path, index, "NFP", UDS_CURVE_LAYOUT),
-                         f"NFP={nfp}, NLP={nlp}",
-                         f"NFP <= NLP with |NFP|, |NLP| <= {UDS_MAX_PLAUSIBLE_INDEX} in the "
-                         f"byte order of NUMFORM {numform!r}{hint}")
     chanform = curve["CHANFORM"].strip().upper()
     _expect(path, index, UDS_CURVE_LAYOUT, "CHANFORM", chanform, UDS_CHANNEL_FORMATS,
             "one of: " + ", ".join(UDS_CHANNEL_FORMATS))
     _expect(path, index, UDS_CURVE_LAYOUT, "XUNITS", curve["XUNITS"], UDS_SECOND_UNITS, "SECONDS (time in seconds)",
             norm_text(curve["XUNITS"]))
-    if chanform == "Y" and not (math.isfinite(curve["DEL"]) and curve["DEL"] > 0.0):
-        raise InputError(_record_where(path, index, "DEL", UDS_CURVE_LAYOUT), curve["DEL"],
-                         "a sample interval > 0 [s]")
+    swap_nfp = _uds_int(curve_raw[slice(*_span(UDS_CURVE_LAYOUT, "NFP"))], numform, True)
+    swap_nlp = _uds_int(curve_raw[slice(*_span(UDS_CURVE_LAYOUT, "NLP"))], numform, True)
+    hint = (f"; the other byte order gives NFP={swap_nfp}, NLP={swap_nlp}: the byte order does not match NUMFORM"
+            if _plausible_index_pair(swap_nfp, swap_nlp) else "")
+    rules = ((_plausible_index_pair(nfp, nlp), "NFP", f"NFP={nfp}, NLP={nlp}",
+              f"NFP <= NLP with |NFP|, |NLP| <= {UDS_MAX_PLAUSIBLE_INDEX} in the byte order of NUMFORM {numform!r}{hint}"),
+             (chanform != "Y" or (math.isfinite(curve["DEL"]) and curve["DEL"] > 0.0), "DEL", curve["DEL"],
+              "a sample interval > 0 [s]"))
+    for ok, name, value, allowed in rules:  # the numeric rules of the curve record
+        if not ok:
+            raise InputError(_record_where(path, index, name, UDS_CURVE_LAYOUT), value, allowed)
     per_block = (nlp - nfp) // UDS_VALUES_PER_RECORD + 1
     n_blocks = 1 if chanform == "Y" else 2
     needed = index + 1 + n_blocks * per_block
