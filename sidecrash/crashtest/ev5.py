@@ -63,21 +63,20 @@ def _where(path: Path, line_no: int | None, what: str) -> str:
     return f"{path}:{line_no}: {what}" if line_no is not None else f"{path}: {what}"
 
 
-def _split_record(path: Path, line_no: int, line: str, table: Table) -> list[str]:
-    """Split one EV5 record into exactly ``len(table.fields)`` stripped fields."""
-    parts = line.split(EV5_DELIMITER)
-    n_fields = len(table.fields)
-    if len(parts) == n_fields + 1 and parts[-1].strip() == "":
-        parts = parts[:-1]  # trailing delimiter
+def _split_fields(path: Path, line_no: int, line: str, delimiter: str, n_fields: int, what: str,
+                 allowed: str, *, noun: str = "field", trailing: bool = False) -> list[str]:
+    """Split one line (an EV5 record, a signal-file line) into exactly ``n_fields`` stripped
+    fields, else one InputError naming ``file:line: what`` and, for a line without
+    ``delimiter`` but with another one, the wrong delimiter. ``trailing`` accepts one trailing
+    delimiter."""
+    parts = line.split(delimiter)
+    if trailing and len(parts) == n_fields + 1 and parts[-1].strip() == "":
+        parts = parts[:-1]
     if len(parts) != n_fields:
-        allowed = f"{n_fields} fields separated by '{EV5_DELIMITER}'"
-        if EV5_DELIMITER not in line:
-            used = [d for d in _OTHER_DELIMITERS if d != EV5_DELIMITER and d in line]
-            if used:
-                allowed += f" (this line has no '{EV5_DELIMITER}' but contains {used[0]!r}:" \
-                           " wrong delimiter)"
-        raise InputError(_where(path, line_no, f"{table.section} record"),
-                         f"{len(parts)} field(s): {line[:_ECHO_CHARS]!r}", allowed)
+        used = [d for d in _OTHER_DELIMITERS if d != delimiter and d in line.strip()]
+        if delimiter not in line and used:
+            allowed += f" (this line has no {delimiter!r} but contains {used[0]!r}: wrong delimiter)"
+        raise InputError(_where(path, line_no, what), f"{len(parts)} {noun}(s): {line[:_ECHO_CHARS]!r}", allowed)
     return [p.strip() for p in parts]
 
 
@@ -177,7 +176,8 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
     for table in TABLES:
         rows = []
         for line_no, line in records.get(table.section, []):
-            parts = _split_record(path, line_no, line, table)
+            parts = _split_fields(path, line_no, line, EV5_DELIMITER, len(table.fields), f"{table.section} record",
+                                  f"{len(table.fields)} fields separated by '{EV5_DELIMITER}'", trailing=True)
             rows.append({name: _convert(path, line_no, table, name, value)
                          for name, value in zip(table.fields, parts)})
             if table.section == "INSTRUMENTATION":
@@ -242,16 +242,8 @@ def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndar
     for index, raw in enumerate(lines):
         line_no = index + 1
         line = raw.rstrip("\r")
-        parts = line.split(SIGNAL_DELIMITER)
-        if len(parts) != len(SIGNAL_COLUMNS):
-            allowed = f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)"
-            if SIGNAL_DELIMITER not in line:
-                used = [d for d in _OTHER_DELIMITERS
-                        if d != SIGNAL_DELIMITER and d in line.strip()]
-                if used:
-                    allowed += f"; this line has no TAB but {used[0]!r}: wrong delimiter"
-            raise InputError(_where(path, line_no, "columns"),
-                             f"{len(parts)} column(s): {line[:_ECHO_CHARS]!r}", allowed)
+        parts = _split_fields(path, line_no, line, SIGNAL_DELIMITER, len(SIGNAL_COLUMNS), "columns",
+                             f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)", noun="column")
         for column, text_value, target in zip(SIGNAL_COLUMNS, parts, (t_file, values)):
             number = _parse_float(text_value)
             if number is None or not math.isfinite(number):
