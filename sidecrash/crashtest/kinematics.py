@@ -111,20 +111,19 @@ def require_side_test(test: CrashTest) -> int:
     """
     config = str(test.test["TSTCFN"].iloc[0]).strip().upper() if len(test.test) else ""
     numbers = [int(n) for n in test.vehicles["VEHNO"]]
-    if config not in SIDE_TEST_CONFIGURATIONS:
-        described = CONFIGURATION_DESCRIPTIONS.get(config, "unknown configuration")
-        accepted = ", ".join(f"{c} = {CONFIGURATION_DESCRIPTIONS[c]}"
-                             for c in SIDE_TEST_CONFIGURATIONS)
-        raise InputError(
-            f"{test.source}: TEST.TSTCFN", config,
-            f"a front-to-side test ({accepted}) "
-            f"with a struck vehicle {STRUCK_VEHICLE_NO}; test {test.test_no} is {config} "
-            f"({described}) with vehicle(s) {numbers}: not a side test, no struck vehicle "
-            f"{STRUCK_VEHICLE_NO}")
-    if STRUCK_VEHICLE_NO not in numbers:
-        raise InputError(f"{test.source}: VEHICLE.VEHNO", numbers,
-                         f"a struck vehicle {STRUCK_VEHICLE_NO} in the VEHICLE table of this "
-                         f"{config} test (vehicle 1 is the bullet)")
+    described = CONFIGURATION_DESCRIPTIONS.get(config, "unknown configuration")
+    accepted = ", ".join(f"{c} = {CONFIGURATION_DESCRIPTIONS[c]}" for c in SIDE_TEST_CONFIGURATIONS)
+    rules = ((config in SIDE_TEST_CONFIGURATIONS, "TEST.TSTCFN", config,
+              f"a front-to-side test ({accepted}) "
+              f"with a struck vehicle {STRUCK_VEHICLE_NO}; test {test.test_no} is {config} "
+              f"({described}) with vehicle(s) {numbers}: not a side test, no struck vehicle "
+              f"{STRUCK_VEHICLE_NO}"),
+             (STRUCK_VEHICLE_NO in numbers, "VEHICLE.VEHNO", numbers,
+              f"a struck vehicle {STRUCK_VEHICLE_NO} in the VEHICLE table of this "
+              f"{config} test (vehicle 1 is the bullet)"))
+    for ok, field, value, allowed in rules:  # in order: the configuration, then its vehicle
+        if not ok:
+            raise InputError(f"{test.source}: {field}", value, allowed)
     return STRUCK_VEHICLE_NO
 
 

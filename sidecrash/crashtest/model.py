@@ -537,19 +537,17 @@ class CrashTest:
         row = self.row(curve_no)
         number = int(curve_no)
         status = row["DASTAT"]
-        if status not in USABLE_STATUSES and not allow_flagged:
-            meaning = DATA_STATUS_DESCRIPTIONS.get(status, "unknown status")
-            raise InputError(
-                f"{self.source}: curve {number} DASTAT", status,
-                f"a usable data status ({', '.join(USABLE_STATUSES)}); {status!r} means "
-                f"{meaning.lower()}; pass allow_flagged=True to read it anyway")
+        meaning = DATA_STATUS_DESCRIPTIONS.get(status, "unknown status")
+        rules = ((status in USABLE_STATUSES or allow_flagged, "DASTAT", status,
+                  f"a usable data status ({', '.join(USABLE_STATUSES)}); {status!r} means "
+                  f"{meaning.lower()}; pass allow_flagged=True to read it anyway"),
+                 (number in self._signal_files, "signal file", self._expected_files.get(number, "?"),
+                  "a present file (this curve is listed but has no signal file; see missing_channels())"))
+        for ok, field, value, allowed in rules:  # what a curve needs to be read, in order
+            if not ok:
+                raise InputError(f"{self.source}: curve {number} {field}", value, allowed)
         if number in self._cache:
             return self._cache[number]
-        if number not in self._signal_files:
-            raise InputError(f"{self.source}: curve {number} signal file",
-                             self._expected_files.get(number, "?"),
-                             "a present file (this curve is listed but has no signal file; "
-                             "see missing_channels())")
         t_s, values = self._reader(row)
         t_s.setflags(write=False)  # cached and shared: read-only
         values.setflags(write=False)
