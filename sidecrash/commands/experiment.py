@@ -166,7 +166,8 @@ def _curve_numbers(text: str) -> list[int]:
 
 
 def parse_crush_mm(text: str) -> list[float]:
-    """Parse ``"C1,C2,..."`` into crush depths [mm] (finite, >= 0, at least two)."""
+    """Parse ``"C1,C2,..."`` into crush depths [mm], each a finite number >= 0 (the count, at
+    least two, is checked once, by :func:`sidecrash.crashtest.crush.profile_from_spec`)."""
     parts = [s.strip() for s in text.split(",")]
     values = []
     for i, part in enumerate(parts):
@@ -178,8 +179,6 @@ def parse_crush_mm(text: str) -> list[float]:
             raise InputError(f"--crush-mm value {i + 1}", part,
                              "a number [mm]" if value is None else "a finite depth >= 0 [mm]")
         values.append(value)
-    if len(values) < 2:
-        raise InputError("--crush-mm", text, "at least two comma-separated depths C1,C2,... [mm]")
     return values
 
 

@@ -598,8 +598,7 @@ def read_mme(path: str | os.PathLike) -> CrashTest:
         found = _CHANNEL_NAME_RE.match(name)
         if not found:
             continue
-        if value is None:
-            raise InputError(f"{chn}:{line_no}: {name}", value, "<channel code> / <name>")
+        chn_header.check(value is not None, name, value, "<channel code> / <name>")
         code_text, _, channel_name = value.partition("/")
         code_text = code_text.split()[0] if code_text.split() else code_text
         listed.append((int(found.group(1)), code_text, channel_name.strip(), line_no))

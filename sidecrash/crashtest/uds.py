@@ -407,18 +407,18 @@ def read_uds(paths: list[Path], source: Path) -> CrashTest:
         row_test, row_vehicles, row_occupants, row_instr = _uds_tables(path, header, cmp2, curve)
         if test_no is None:
             test_no, test_row = header["TSTNO"], row_test
-        elif header["TSTNO"] != test_no:
-            raise InputError(_record_where(path, 0, "TSTNO", UDS_HEADER_LAYOUT),
-                             header["TSTNO"], f"the test number of the other files ({test_no})")
-        for number, vehicle in row_vehicles.items():
-            vehicles.setdefault(number, vehicle)
+        number = row_instr["CURNO"]
+        rules = ((header["TSTNO"] == test_no, 0, "TSTNO", UDS_HEADER_LAYOUT, header["TSTNO"],
+                  f"the test number of the other files ({test_no})"),
+                 (number not in infos, info.first_data_record - 1, "CURNO", UDS_CURVE_LAYOUT, number,
+                  f"a curve number not used by {files.get(number)}"))
+        for ok, index, name, layout, value, allowed in rules:  # one file against the others
+            if not ok:
+                raise InputError(_record_where(path, index, name, layout), value, allowed)
+        for vehno, vehicle in row_vehicles.items():
+            vehicles.setdefault(vehno, vehicle)
         for occ in row_occupants:
             occupants.setdefault((occ["VEHNO"], occ["OCCLOC"], occ["OCCTYP"]), occ)
-        number = row_instr["CURNO"]
-        if number in infos:
-            raise InputError(_record_where(path, info.first_data_record - 1, "CURNO",
-                                           UDS_CURVE_LAYOUT), number,
-                             f"a curve number not used by {files[number]}")
         infos[number] = info
         files[number] = path
         instrumentation.append(row_instr)
