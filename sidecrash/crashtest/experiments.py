@@ -126,15 +126,16 @@ def _entry(k: int, item: Mapping[str, Any], config: Mapping[str, Any], cwd: str 
     """Check one (schema-valid) entry of ``experiments.tests``: what the schema cannot say."""
     name = f"experiments.tests[{k}]"
     kinds = [key for key in EXPERIMENT_INPUTS if key in item]
-    if len(kinds) != 1:
-        raise InputError(name, dict(item), "exactly one of nhtsa (an NHTSA download: folder, .EV5, UDS or ISO-MME "
-                                           "file), nhtsa_test (an NHTSA test number, read from the cache) or "
-                                           "table (a CSV/YAML table of derived metrics with a source column)")
-    kind = kinds[0]
+    kind = kinds[0] if len(kinds) == 1 else None
     misplaced = ("format" if "format" in item and kind != "nhtsa_test"
                  else "options" if kind == "table" and item.get("options") else None)
-    if misplaced is not None:
-        raise InputError(f"{name}.{misplaced}", item[misplaced], ONLY_WITH[misplaced])
+    rules = ((kind is not None, name, dict(item),
+              "exactly one of nhtsa (an NHTSA download: folder, .EV5, UDS or ISO-MME file), nhtsa_test (an NHTSA "
+              "test number, read from the cache) or table (a CSV/YAML table of derived metrics with a source column)"),
+             (misplaced is None, f"{name}.{misplaced}", item.get(misplaced), ONLY_WITH.get(misplaced)))
+    for ok, field, value, allowed in rules:  # the shape of the entry, in order
+        if not ok:
+            raise InputError(field, value, allowed)
     options = {}
     if kind != "table":
         raw = item.get("options") or {}
@@ -143,26 +144,27 @@ def _entry(k: int, item: Mapping[str, Any], config: Mapping[str, Any], cwd: str 
         number = fetching.parse_test_number(item[kind], f"{name}.nhtsa_test")
         fmt = fetching.check_format(item.get("format", DEFAULT_TEST_FORMAT), f"{name}.format")
         folder = fetching.test_folder(number, fmt)
-        if not folder.is_dir() and not config["fetch"]:
-            raise InputError(f"{name}.nhtsa_test", item[kind],
-                             f"a test in the cache ({folder} does not exist): fetch it with `sidecrash fetch nhtsa "
-                             f"{number} --format {fmt}`, or set experiments.fetch: true")
-        return ExperimentEntry(k, kind, f"{number} ({fmt})", folder, options, number, fmt)
-    path = item[kind]
-    resolved = _resolve_path(path, cwd)
-    if kind == "nhtsa":
-        problem = None if resolved.exists() else (f"an existing NHTSA download (folder, .EV5 or UDS file); "
-                                                  f"{resolved} does not exist")
-    elif not resolved.is_file():
-        problem = f"an existing metrics table (.csv, .yaml, .yml); {resolved} is not a file"
+        entry = ExperimentEntry(k, kind, f"{number} ({fmt})", folder, options, number, fmt)
+        problem = None if folder.is_dir() or config["fetch"] else (
+            f"a test in the cache ({folder} does not exist): fetch it with `sidecrash fetch nhtsa "
+            f"{number} --format {fmt}`, or set experiments.fetch: true")
     else:
-        problem = None if resolved.suffix.lower() in TABLE_SUFFIXES else "a file ending in " + ", ".join(TABLE_SUFFIXES)
-    if problem is not None:
-        raise InputError(f"{name}.{kind}", path, problem)
+        resolved = _resolve_path(item[kind], cwd)
+        entry = ExperimentEntry(k, kind, item[kind], resolved, options)
+        if kind == "nhtsa":
+            problem = None if resolved.exists() else (f"an existing NHTSA download (folder, .EV5 or UDS file); "
+                                                      f"{resolved} does not exist")
+        elif not resolved.is_file():
+            problem = f"an existing metrics table (.csv, .yaml, .yml); {resolved} is not a file"
+        else:
+            problem = (None if resolved.suffix.lower() in TABLE_SUFFIXES
+                       else "a file ending in " + ", ".join(TABLE_SUFFIXES))
+    if problem is not None:  # the input the entry names
+        raise InputError(f"{name}.{kind}", item[kind], problem)
     if kind == "table" and read_tables:
         with named_errors(f"{name}.table", ": "):
-            metrics_table(resolved)
-    return ExperimentEntry(k, kind, path, resolved, options)
+            metrics_table(entry.resolved)
+    return entry
 
 
 def check_experiments(config: Mapping[str, Any], cwd: str | Path | None = None,
