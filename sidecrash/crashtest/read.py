@@ -41,26 +41,25 @@ def read_test(path) -> CrashTest:
     """
     target = Path(path) if isinstance(path, (str, os.PathLike)) else None
     if target is None or not (target.is_dir() or target.is_file()):
-        raise InputError("path", path if target is None else str(target),
-                         "an existing folder, .EV5 file, UDS-1992 file or ISO-MME .mme file")
-    if isomme.is_mme(target):
+        problem = ("path", path if target is None else str(target),
+                   "an existing folder, .EV5 file, UDS-1992 file or ISO-MME .mme file")
+    elif isomme.is_mme(target):
         return isomme.read_mme(target)
-    if target.is_dir():
+    elif target.is_dir():
         entries = sorted(p for p in target.iterdir() if p.is_file())
         ev5 = [p for p in entries if p.suffix.lower() == EV5_SUFFIX]
-        if len(ev5) > 1:
-            raise InputError(f"{target}: EV5 file", ", ".join(p.name for p in ev5),
-                             "exactly one v<test>.EV5 file per folder")
-        if ev5:
-            return read_ev5(ev5[0])
         uds = [p for p in entries if p.suffix.lower() == UDS_SUFFIX]
-        if uds:
+        if len(ev5) == 1:
+            return read_ev5(ev5[0])
+        if uds and not ev5:
             return read_uds(uds, target)
-        found = ("no .EV5 or .uds file", "a folder with v<test>.EV5 (EV5 ASCII X-Y) or UDS-1992 *.uds files")
+        problem = ((f"{target}: EV5 file", ", ".join(p.name for p in ev5), "exactly one v<test>.EV5 file per folder")
+                   if ev5 else (f"{target}", "no .EV5 or .uds file",
+                                "a folder with v<test>.EV5 (EV5 ASCII X-Y) or UDS-1992 *.uds files"))
     elif target.suffix.lower() == EV5_SUFFIX:
         return read_ev5(target)
     elif is_uds_file(target):
         return read_uds([target], target)
     else:
-        found = ("unrecognised file", "a v<test>.EV5 file, a UDS-1992 file or a folder of them")
-    raise InputError(f"{target}", *found)
+        problem = (f"{target}", "unrecognised file", "a v<test>.EV5 file, a UDS-1992 file or a folder of them")
+    raise InputError(*problem)
