@@ -51,6 +51,13 @@ _UNIT_STEMS = MappingProxyType({
 })
 _INTEGER_COLUMNS = ("test_no", "struck_vehicle_no")
 
+#: Shape of a YAML metrics table document (after unwrapping ``{metrics: [...]}``).
+YAML_TABLE_SCHEMA = MappingProxyType({
+    "type": "array", "minItems": 1,
+    "x-allowed": "a non-empty list of rows (mappings), or {metrics: [rows]}",
+    "items": {"type": "object", "x-allowed": "a mapping column -> value"},
+})
+
 #: One parsed row: the cells by column and the line of each cell (key ``""``: the row's line).
 Row = tuple[dict[str, Any], dict[str, int]]
 
@@ -189,15 +196,14 @@ def parse_yaml(path: Path) -> tuple[list[str], list[Row]]:
     if isinstance(data, Mapping) and set(data) == {"metrics"}:
         data = data["metrics"]
         node = next(v for k, v in node.value if k.value == "metrics")
-    if not isinstance(data, list) or not data:
-        raise InputError(str(path), type(data).__name__,
-                         "a non-empty list of rows (mappings), or {metrics: [rows]}")
+    found = violation(data, YAML_TABLE_SCHEMA)
+    if found is not None:  # the document (no rows) or its first row that is not a mapping
+        field = f"{path}:{node.value[found.path[0]].start_mark.line + 1}: row" if found.path else str(path)
+        raise InputError(field, found.value if found.path else type(data).__name__, found.allowed)
     columns: list[str] = []
     rows: list[Row] = []
     for entry, item in zip(data, node.value):
         line = item.start_mark.line + 1
-        if not isinstance(entry, Mapping):
-            raise InputError(f"{path}:{line}: row", entry, "a mapping column -> value")
         lines = {str(key.value): value.start_mark.line + 1 for key, value in item.value}
         columns.extend(str(key) for key in entry if str(key) not in columns)
         rows.append(({str(k): v for k, v in entry.items()}, lines | {"": line}))
@@ -211,12 +217,13 @@ def _csv_rows(path: Path) -> tuple[list[str], list[Row], dict[str, str]]:
         raise InputError("metrics table", str(path), f"a readable UTF-8 file ({type(exc).__name__})") from None
     header, header_line, fields = parse_csv(path, text)
     duplicate = next((col for k, col in enumerate(header) if col in header[:k]), None)
-    if duplicate is not None:
-        raise InputError(f"{path}:{header_line}: column {duplicate!r}", duplicate, "unique column names")
+    rules = ((duplicate is None, f"column {duplicate!r}", duplicate, "unique column names"),
+             ("source" in header, "columns", header, "a 'source' column (provenance of each row)"))
+    for ok, what, value, allowed in rules:  # the header line
+        if not ok:
+            raise InputError(f"{path}:{header_line}: {what}", value, allowed)
     kinds = {col: _column_kind(path, header_line, col) for col in header}
     rows = [(dict(zip(header, values)), {"": line}) for line, values in fields]
-    if "source" not in kinds:
-        raise InputError(f"{path}:{header_line}: columns", header, "a 'source' column (provenance of each row)")
     return header, rows, kinds
 
 
