@@ -166,10 +166,20 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
                              "'#' comments or a section marker such as '----- TEST -----' before the first record")
         records[current].append((line_no, line))
     missing = [name for name in REQUIRED_SECTIONS if name not in marker_line]
-    if missing:
-        raise InputError(f"{path}: section", f"----- {missing[0]} -----",
-                         "an EV5 file with all of the sections "
-                         + ", ".join(REQUIRED_SECTIONS) + f" (missing: {', '.join(missing)})")
+    single = next((t.section for t in TABLES if t.single and len(records.get(t.section, [])) != 1), None)
+    by_name = _EV5_NAME_RE.match(path.name)
+    test_no = next((int(found.group(1)) for found in map(_TEST_NO_RE.search, comments) if found),
+                   int(by_name.group(1)) if by_name else None)
+    rules = ((not missing, f"{path}: section", f"----- {missing[0]} -----" if missing else None,
+              "an EV5 file with all of the sections " + ", ".join(REQUIRED_SECTIONS)
+              + f" (missing: {', '.join(missing)})"),
+             (single is None, _where(path, marker_line.get(single), f"{single} section"),
+              f"{len(records.get(single, []))} records", "exactly one record"),
+             (test_no is not None, f"{path}: test number", None,
+              "a '# ... Test Number: N' comment or a file name v<N>.EV5"))
+    for ok, field, value, allowed in rules:  # the file's structure, before its records
+        if not ok:
+            raise InputError(field, value, allowed)
 
     tables: dict[str, pd.DataFrame] = {}
     curve_line: dict[int, int] = {}
@@ -182,24 +192,7 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
                          for name, value in zip(table.fields, parts)})
             if table.section == "INSTRUMENTATION":
                 _check_instrumentation_row(path, line_no, rows[-1], curve_line)
-        if table.single and len(rows) != 1:
-            where = marker_line.get(table.section)
-            raise InputError(_where(path, where, f"{table.section} section"),
-                             f"{len(rows)} records", "exactly one record")
         tables[table.attribute] = frame(table, rows)
-
-    test_no = None
-    for comment in comments:
-        found = _TEST_NO_RE.search(comment)
-        if found:
-            test_no = int(found.group(1))
-            break
-    if test_no is None:
-        by_name = _EV5_NAME_RE.match(path.name)
-        if not by_name:
-            raise InputError(f"{path}: test number", None,
-                             "a '# ... Test Number: N' comment or a file name v<N>.EV5")
-        test_no = int(by_name.group(1))
     return test_no, comments, tables, curve_line
 
 
