@@ -146,25 +146,24 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
         line = raw.rstrip("\r")
         stripped = line.strip()
         marker = _SECTION_RE.match(stripped)
+        name = marker.group(1).strip() if marker else None
+        is_record = not marker and stripped != "" and not stripped.startswith("#")
+        rules = ((name not in marker_line, "section marker", stripped,
+                  f"each section once (first at line {marker_line.get(name)})"),
+                 (not is_record or current not in (None, "END"), "record", stripped[:_ECHO_CHARS],
+                  "nothing after '----- END -----'" if current else
+                  "'#' comments or a section marker such as '----- TEST -----' before the first record"))
+        for ok, what, value, allowed in rules:  # what this line may be here
+            if not ok:
+                raise InputError(_where(path, line_no, what), value, allowed)
         if marker:
-            name = marker.group(1).strip()
-            if name in marker_line:
-                raise InputError(_where(path, line_no, "section marker"), stripped,
-                                 f"each section once (first at line {marker_line[name]})")
             marker_line[name] = line_no
             records[name] = []
             current = name
-            continue
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
+        elif stripped.startswith("#"):
             comments.append(stripped)
-            continue
-        if current is None or current == "END":
-            raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
-                             "nothing after '----- END -----'" if current else
-                             "'#' comments or a section marker such as '----- TEST -----' before the first record")
-        records[current].append((line_no, line))
+        elif is_record:
+            records[current].append((line_no, line))
     missing = [name for name in REQUIRED_SECTIONS if name not in marker_line]
     single = next((t.section for t in TABLES if t.single and len(records.get(t.section, [])) != 1), None)
     by_name = _EV5_NAME_RE.match(path.name)
