@@ -370,14 +370,21 @@ def named_errors(prefix: str, separator: str = ".") -> Iterator[None]:
         raise InputError(f"{prefix}{separator}{exc.field}", exc.value, exc.allowed) from None
 
 
+def first_row(table: pd.DataFrame, selected: Any, field: str, value: Any, allowed: str) -> Mapping[str, Any]:
+    """The first row of ``table`` where the boolean Series ``selected`` holds, as a mapping
+    field -> value; none: one :class:`InputError` naming ``field`` (a key of the test's tables,
+    ``<source>: VEHICLE.VEHNO``), ``value`` and what is listed (``allowed``)."""
+    rows = table[selected]
+    if rows.empty:
+        raise InputError(field, value, allowed)
+    return rows.iloc[0].to_dict()
+
+
 def vehicle_row(test: "CrashTest", vehicle: int) -> Mapping[str, Any]:
     """The VEHICLE record of vehicle ``vehicle`` (VEHNO) as a mapping field -> value."""
-    rows = test.vehicles[test.vehicles["VEHNO"] == int(vehicle)]
-    if rows.empty:
-        raise InputError(f"{test.source}: VEHICLE.VEHNO", int(vehicle),
-                         "a vehicle listed in the VEHICLE table: "
-                         + ", ".join(str(int(n)) for n in test.vehicles["VEHNO"]))
-    return rows.iloc[0].to_dict()
+    return first_row(test.vehicles, test.vehicles["VEHNO"] == int(vehicle), f"{test.source}: VEHICLE.VEHNO",
+                     int(vehicle), "a vehicle listed in the VEHICLE table: "
+                     + ", ".join(str(int(n)) for n in test.vehicles["VEHNO"]))
 
 
 def frame(table: Table, rows: list[dict]) -> pd.DataFrame:
@@ -634,11 +641,9 @@ class CrashTest:
         veh = self.struck_vehicle_no() if vehicle is None else int(vehicle)
         code = seat_code(seat)
         occ = self.occupants
-        match = occ[(occ["VEHNO"] == veh) & (occ["OCCLOC"].map(norm_text) == code)]
-        if match.empty:
-            raise InputError(f"{self.source}: OCCUPANT seat", code,
-                             f"a seat listed for vehicle {veh}")
-        return str(match["OCCTYP"].iloc[0])
+        row = first_row(occ, (occ["VEHNO"] == veh) & (occ["OCCLOC"].map(norm_text) == code),
+                        f"{self.source}: OCCUPANT seat", code, f"a seat listed for vehicle {veh}")
+        return str(row["OCCTYP"])
 
     def pick_channel(self, *, vehicle: int, attachment: str, location: Any,
                      axis: str | None = None, units: Iterable[str] | None = None) -> int:
