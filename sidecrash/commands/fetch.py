@@ -14,14 +14,11 @@ from pathlib import Path
 from ..crashtest import fetch
 from ..schema import validate
 
-#: Ranges of the numeric options (argparse's ``type=`` gives the type; the range is here, once).
-OPTIONS_SCHEMA = {
-    "type": "object",
-    "properties": {
-        "--retries": {"type": "integer", "minimum": 0, "x-allowed": "an integer >= 0"},
-        "--timeout-s": {"type": "number", "exclusiveMinimum": 0, "x-allowed": "a time > 0 [s]"},
-    },
-}
+#: Ranges of the numeric options (argparse's ``type=`` gives the type; the ranges are
+#: :data:`sidecrash.crashtest.fetch.OPTIONS_SCHEMA`'s, named by the flags).
+OPTIONS_SCHEMA = {"type": "object", "properties": {
+    flag: fetch.OPTIONS_SCHEMA["properties"][name] for flag, name in (("--retries", "retries"),
+                                                                     ("--timeout-s", "timeout_s"))}}
 
 __all__ = ["register", "run"]
 

@@ -58,6 +58,7 @@ from types import MappingProxyType
 from typing import IO, Any
 
 from ..errors import InputError
+from ..schema import validate
 from .read import read_test
 
 try:  # POSIX advisory locks; elsewhere downloads are not serialised
@@ -66,6 +67,7 @@ except ImportError:  # pragma: no cover - Windows
     fcntl = None
 
 __all__ = [
+    "OPTIONS_SCHEMA",
     "FetchError",
     "FORMATS",
     "DEFAULT_BASE_URL",
@@ -81,6 +83,17 @@ __all__ = [
     "verify_bundle",
     "Progress",
 ]
+
+#: Ranges of the transfer options of :func:`fetch_test` (retries [-], waits and timeout [s]);
+#: the command line checks its ``--retries`` and ``--timeout-s`` against the same entries.
+OPTIONS_SCHEMA = MappingProxyType({
+    "type": "object",
+    "properties": {
+        "retries": {"type": "integer", "minimum": 0, "x-allowed": "an integer >= 0"},
+        "retry_wait_s": {"type": "number", "minimum": 0, "x-allowed": "a time >= 0 [s]"},
+        "timeout_s": {"type": "number", "exclusiveMinimum": 0, "x-allowed": "a time > 0 [s]"},
+    },
+})
 
 #: Default base address of the NHTSA bundle server (reference sect. 1.1).
 DEFAULT_BASE_URL = "https://nrd-static.nhtsa.dot.gov"
@@ -643,8 +656,7 @@ def fetch_test(test_no: Any, fmt: str = "ev5", *, cache: str | os.PathLike | Non
     """
     number = parse_test_number(test_no)
     fmt = check_format(fmt)
-    if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
-        raise InputError("retries", retries, "an integer >= 0")
+    validate({"retries": retries, "retry_wait_s": retry_wait_s, "timeout_s": timeout_s}, OPTIONS_SCHEMA, "")
     folder = test_folder(number, fmt, cache)
     if folder.is_dir():
         return folder
@@ -661,7 +673,7 @@ def fetch_test(test_no: Any, fmt: str = "ev5", *, cache: str | os.PathLike | Non
                 _download(url, part, field=field, progress=progress, timeout_s=timeout_s)
                 break
             except _Interrupted as exc:
-                if attempt >= retries:
+                if attempt >= int(retries):
                     size = part.stat().st_size if part.exists() else 0
                     raise FetchError(field, url, f"a complete download ({exc}; {size} bytes kept "
                                                  f"in {part}: run again to resume)") from None
