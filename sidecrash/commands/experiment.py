@@ -28,7 +28,7 @@ from ..atomic import atomic_write_csv, atomic_write_parquet
 from ..errors import InputError
 from ..params import available_parameter_sets
 
-__all__ = ["register", "run", "format_metrics", "parse_crush_mm", "options_from_args", "OPTION_FLAGS"]
+__all__ = ["register", "run", "format_metrics", "parse_crush_mm", "check_flags", "options_from_args", "OPTION_FLAGS"]
 
 #: The command-line options of every :class:`~sidecrash.crashtest.MetricOptions` field.
 OPTION_FLAGS: Mapping[str, tuple[str, ...]] = {
@@ -195,21 +195,40 @@ def format_metrics(metrics: dict[str, Any]) -> str:
                      for k, v in metrics.items())
 
 
+def check_flags(args: argparse.Namespace) -> None:
+    """The rules between the command line's flags, one InputError naming the flags for the
+    first broken one: two flags for one :class:`~sidecrash.crashtest.MetricOptions` field
+    (both CRASH3 coefficients or neither; --crush-mm or --crush-from-test), an --out suffix
+    with a writer, and no crash-test option on a metrics table."""
+    is_table = args.path.suffix.lower() in TABLE_SUFFIXES
+    test_only = {"--crush-mm": args.crush_mm, "--crush-width-m": args.crush_width_m,
+                 "--crush-from-test": args.crush_from_test or None,
+                 "--elastic-fraction": args.elastic_fraction, "--crash3-A": args.crash3_a,
+                 "--crash3-B": args.crash3_b, "--t-end-s": args.t_end_s,
+                 "--side": args.side, "--kinematics-channels": args.kinematics_channels,
+                 "--assume-es2re": args.assume_es2re or None}
+    given = [name for name, value in test_only.items() if value is not None] if is_table else []
+    rules = ((args.out is None or args.out.suffix.lower() in OUT_WRITERS, "--out", str(args.out),
+              "a file ending in " + " or ".join(OUT_WRITERS)),
+             (not given, ", ".join(given), str(args.path), "options for a crash test only, not for a metrics table"),
+             ((args.crash3_a is None) == (args.crash3_b is None), "--crash3-A/--crash3-B",
+              [args.crash3_a, args.crash3_b], "both coefficients or neither"),
+             (not (args.crush_from_test and (args.crush_mm is not None or args.crush_width_m is not None)),
+              "--crush-mm/--crush-from-test", args.crush_mm, "one of the two"))
+    for ok, flags, value, allowed in rules:
+        if not ok:
+            raise InputError(flags, value, allowed)
+
+
 def options_from_args(args: argparse.Namespace) -> MetricOptions:
     """The :class:`~sidecrash.crashtest.MetricOptions` of the command line (errors name the options).
 
     The crush profile is built like the configuration's (:func:`sidecrash.crashtest.crush.profile_from_spec`)
     and the rules of the options themselves (CRASH3 needs a crush profile) are those of
     :class:`~sidecrash.crashtest.MetricOptions`; only what is particular to the command line
-    (two flags for one value) is checked here.
+    (two flags for one value) is checked by :func:`check_flags`.
     """
-    pairs = (((args.crash3_a is None) != (args.crash3_b is None), "--crash3-A/--crash3-B",
-              [args.crash3_a, args.crash3_b], "both coefficients or neither"),
-             (args.crush_from_test and (args.crush_mm is not None or args.crush_width_m is not None),
-              "--crush-mm/--crush-from-test", args.crush_mm, "one of the two"))
-    for wrong, flags, value, allowed in pairs:  # two options for one MetricOptions field
-        if wrong:
-            raise InputError(flags, value, allowed)
+    check_flags(args)
     crush = "test" if args.crush_from_test else None
     if args.crush_mm is not None or args.crush_width_m is not None:
         depths = parse_crush_mm(args.crush_mm) if args.crush_mm is not None else None
@@ -236,23 +255,10 @@ def run(args: argparse.Namespace) -> int:
         Bad options, not a side test, missing channels, bad table: one line, exit status 2,
         nothing written.
     """
-    writer = None
-    if args.out is not None:
-        writer = OUT_WRITERS.get(args.out.suffix.lower())
-        if writer is None:
-            raise InputError("--out", str(args.out), "a file ending in "
-                             + " or ".join(OUT_WRITERS))
-    if args.path.suffix.lower() in TABLE_SUFFIXES:
-        test_only = {"--crush-mm": args.crush_mm, "--crush-width-m": args.crush_width_m,
-                     "--crush-from-test": args.crush_from_test or None,
-                     "--elastic-fraction": args.elastic_fraction, "--crash3-A": args.crash3_a,
-                     "--crash3-B": args.crash3_b, "--t-end-s": args.t_end_s,
-                     "--side": args.side, "--kinematics-channels": args.kinematics_channels,
-                     "--assume-es2re": args.assume_es2re or None}
-        given = [name for name, value in test_only.items() if value is not None]
-        if given:
-            raise InputError(", ".join(given), str(args.path),
-                             "options for a crash test only, not for a metrics table")
+    writer = None if args.out is None else OUT_WRITERS.get(args.out.suffix.lower())
+    is_table = args.path.suffix.lower() in TABLE_SUFFIXES
+    check_flags(args)
+    if is_table:
         frame = metrics_table(args.path)
         blocks = [format_metrics(row) for row in frame.to_dict("records")]
         report = f"{len(frame)} row(s) of {args.path}, columns and units valid\n" + \
