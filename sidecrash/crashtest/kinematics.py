@@ -341,16 +341,17 @@ def struck_car_kinematics(test: CrashTest, *, vehicle: int | None = None,
             else finite("mass_kg", mass_kg, minimum=0.0, exclusive=True, unit="kg"))
     if channels is not None:
         curves = [int(c) for c in channels]
-        if not curves:
-            raise InputError("channels", list(channels), "at least one curve number")
-        for c in curves:
-            row = test.row(c)
-            if int(row["VEHNO"]) != veh or str(row["AXIS"]).strip().upper() != LATERAL_AXIS \
-                    or not _is_g(test, c):
-                raise InputError(f"{test.source}: curve {c}",
-                                 f"VEHNO {row['VEHNO']}, AXIS {row['AXIS']}, YUNITS "
-                                 f"{row['YUNITS']}",
-                                 f"a {LATERAL_AXIS} acceleration in g of vehicle {veh}")
+        rows = {c: test.row(c) for c in curves}
+        wrong = next((c for c, row in rows.items() if int(row["VEHNO"]) != veh
+                      or str(row["AXIS"]).strip().upper() != LATERAL_AXIS or not _is_g(test, c)), None)
+        rules = ((bool(curves), "channels", list(channels), "at least one curve number"),
+                 (wrong is None, f"{test.source}: curve {wrong}",
+                  None if wrong is None else f"VEHNO {rows[wrong]['VEHNO']}, AXIS {rows[wrong]['AXIS']}, "
+                                             f"YUNITS {rows[wrong]['YUNITS']}",
+                  f"a {LATERAL_AXIS} acceleration in g of vehicle {veh}"))
+        for ok, field, value, allowed in rules:  # the given curves
+            if not ok:
+                raise InputError(field, value, allowed)
         description = "given curves " + CHANNEL_SEPARATOR.join(
             f"{test.row(c)['SENATT']} {LATERAL_AXIS} curve {c}" for c in curves)
         points = [test.row(c)["SENATT"] for c in curves]
