@@ -154,18 +154,17 @@ def rib_deflection_mm(test: CrashTest, seat: Any, *, vehicle: int | None = None,
     float
         Maximum rib compression [mm].
     """
-    if compression_sign not in (-1, 1):
-        raise InputError("compression_sign", compression_sign, "-1 or +1")
     veh = test.struck_vehicle_no() if vehicle is None else int(vehicle)
-    if side is None:
-        sides = rib_sides(test, veh, seat)
-        if len(sides) != 1:
-            raise InputError(
-                f"{test.source}: side", sides or None,
-                f"exactly one instrumented rib side at seat {seat_code(seat)} of vehicle "
-                f"{veh} (pass side='left' or 'right'); codes: "
-                + ", ".join(f"{k}={'/'.join(v)}" for k, v in RIB_ATTACHMENTS.items()))
-        side = sides[0]
+    sides = rib_sides(test, veh, seat) if side is None else [side]
+    rules = ((compression_sign in (-1, 1), "compression_sign", compression_sign, "-1 or +1"),
+             (len(sides) == 1, f"{test.source}: side", sides or None,
+              f"exactly one instrumented rib side at seat {seat_code(seat)} of vehicle "
+              f"{veh} (pass side='left' or 'right'); codes: "
+              + ", ".join(f"{k}={'/'.join(v)}" for k, v in RIB_ATTACHMENTS.items())))
+    for ok, field, value, allowed in rules:  # the arguments, then the side the test gives
+        if not ok:
+            raise InputError(field, value, allowed)
+    side = sides[0]
     check_side(side)
     worst = -math.inf
     for attachment in RIB_ATTACHMENTS[side]:
