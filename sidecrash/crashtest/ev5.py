@@ -223,32 +223,34 @@ def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndar
     lines = text.split("\n")
     while lines and lines[-1].strip() == "":
         lines.pop()
-    provenance = (f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
-                  f"(INSTRUMENTATION row of curve {row['CURNO']})")
-    if len(lines) != n_expected:
-        short = len(lines) < n_expected
-        raise InputError(_where(path, (len(lines) if short else n_expected) + 1, "line count"),
-                         f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines", provenance)
-    t_file = np.empty(n_expected)
-    values = np.empty(n_expected)
+    table = np.full((len(lines), len(SIGNAL_COLUMNS)), math.nan)
+    bad = None  # (line, column, text, number) of the first cell that is not a finite number
     for index, raw in enumerate(lines):
-        line_no = index + 1
         line = raw.rstrip("\r")
-        parts = _split_fields(path, line_no, line, SIGNAL_DELIMITER, len(SIGNAL_COLUMNS), "columns",
-                             f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)", noun="column")
-        for column, text_value, target in zip(SIGNAL_COLUMNS, parts, (t_file, values)):
-            number = _parse_float(text_value)
-            if number is None or not math.isfinite(number):
-                raise InputError(_where(path, line_no, column), text_value,
-                                 "a number" if number is None else "a finite number")
-            target[index] = number
+        parts = _split_fields(path, index + 1, line, SIGNAL_DELIMITER, len(SIGNAL_COLUMNS), "columns",
+                              f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)", noun="column")
+        numbers = [_parse_float(text_value) for text_value in parts]
+        table[index] = [math.nan if x is None else x for x in numbers]
+        if bad is None and not np.all(np.isfinite(table[index])):
+            column = int(np.flatnonzero(~np.isfinite(table[index]))[0])
+            bad = (index + 1, SIGNAL_COLUMNS[column], parts[column], numbers[column])
+    t_file, values = np.ascontiguousarray(table[:, 0]), np.ascontiguousarray(table[:, 1])
+    bad_line, bad_column, bad_text, bad_number = bad or (None, "", None, 0.0)
     t_s = np.arange(nfp, nlp + 1) * (delt_us * S_PER_US)
     tolerance = TIME_MATCH_FRACTION_OF_DELT * delt_us * S_PER_US
-    off = np.flatnonzero(np.abs(t_file - t_s) > tolerance)
-    if off.size:
-        k = int(off[0])
-        raise InputError(_where(path, k + 1, "time"), float(t_file[k]),
-                         f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us")
+    count_ok = len(lines) == n_expected
+    off = np.flatnonzero(np.abs(t_file - t_s) > tolerance) if count_ok and bad is None else np.array([], int)
+    k = int(off[0]) if off.size else 0
+    short = len(lines) < n_expected
+    rules = ((count_ok, (len(lines) if short else n_expected) + 1, "line count",
+              f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines",
+              f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines (INSTRUMENTATION row of curve {row['CURNO']})"),
+             (bad is None, bad_line, bad_column, bad_text, "a number" if bad_number is None else "a finite number"),
+             (not off.size, k + 1, "time", float(t_file[k]) if off.size else None,
+              f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us" if off.size else ""))
+    for ok, line_no, what, value, allowed in rules:  # the lines: their count, their numbers, their times
+        if not ok:
+            raise InputError(_where(path, line_no, what), value, allowed)
     return t_s, values
 
 
