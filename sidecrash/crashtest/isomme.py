@@ -520,6 +520,15 @@ def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
     return row, scale
 
 
+def _parse_finite(text: str) -> float | None:
+    """``float(text)`` when it is a finite number, else None."""
+    try:
+        value = float(text)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
 def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """Read the values of one channel file and check their count against its header."""
     nfp, nlp, delt_us = int(row["NFP"]), int(row["NLP"]), float(row["DELT"])
@@ -527,25 +536,24 @@ def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray
     lines = _read_text(info.path).splitlines()[info.first_data_line:]
     while lines and not lines[-1].strip():
         lines.pop()
-    if len(lines) != n_expected:
-        raise InputError(f"{info.path}: values", f"{len(lines)} lines",
-                         f"{n_expected} values, one per line (Number of samples)")
     try:
         values = np.array([line.strip() for line in lines], dtype=float)
     except ValueError:
         values = None
+    bad = None  # index of the first line that is not a finite number
     if values is None or not np.all(np.isfinite(values)):
-        for k, line in enumerate(lines):
-            text = line.strip()
-            try:
-                ok = math.isfinite(float(text))
-            except ValueError:
-                ok = False
-            if not ok:
-                allowed = ("a finite number (NOVALUE: a missing sample, not read)"
-                           if text.upper() == NOVALUE else "a finite number")
-                raise InputError(f"{info.path}:{info.first_data_line + k + 1}: value", text,
-                                 allowed)
+        bad = next((k for k, line in enumerate(lines) if _parse_finite(line.strip()) is None), None)
+        if bad is None:  # numbers that float() reads and numpy does not (1_000)
+            values = np.array([float(line) for line in lines])
+    text = lines[bad].strip() if bad is not None else ""
+    rules = ((len(lines) == n_expected, f"{info.path}: values", f"{len(lines)} lines",
+              f"{n_expected} values, one per line (Number of samples)"),
+             (bad is None, f"{info.path}:{info.first_data_line + (bad or 0) + 1}: value", text,
+              "a finite number (NOVALUE: a missing sample, not read)" if text.upper() == NOVALUE
+              else "a finite number"))
+    for ok, field, value, allowed in rules:  # the count of the values, then each value
+        if not ok:
+            raise InputError(field, value, allowed)
     values = values * info.scale if info.scale != 1.0 else values
     t_s = np.arange(nfp, nlp + 1) * (delt_us * S_PER_US)
     return t_s, values
