@@ -244,7 +244,8 @@ def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndar
     short = len(lines) < n_expected
     rules = ((count_ok, (len(lines) if short else n_expected) + 1, "line count",
               f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines",
-              f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines (INSTRUMENTATION row of curve {row['CURNO']})"),
+              f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
+              f"(INSTRUMENTATION row of curve {row['CURNO']})"),
              (bad is None, bad_line, bad_column, bad_text, "a number" if bad_number is None else "a finite number"),
              (not off.size, k + 1, "time", float(t_file[k]) if off.size else None,
               f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us" if off.size else ""))

@@ -121,9 +121,9 @@ def require_side_test(test: CrashTest) -> int:
              (STRUCK_VEHICLE_NO in numbers, "VEHICLE.VEHNO", numbers,
               f"a struck vehicle {STRUCK_VEHICLE_NO} in the VEHICLE table of this "
               f"{config} test (vehicle 1 is the bullet)"))
-    for ok, field, value, allowed in rules:  # in order: the configuration, then its vehicle
+    for ok, key, value, allowed in rules:  # in order: the configuration, then its vehicle
         if not ok:
-            raise InputError(f"{test.source}: {field}", value, allowed)
+            raise InputError(f"{test.source}: {key}", value, allowed)
     return STRUCK_VEHICLE_NO
 
 
@@ -349,9 +349,9 @@ def struck_car_kinematics(test: CrashTest, *, vehicle: int | None = None,
                   None if wrong is None else f"VEHNO {rows[wrong]['VEHNO']}, AXIS {rows[wrong]['AXIS']}, "
                                              f"YUNITS {rows[wrong]['YUNITS']}",
                   f"a {LATERAL_AXIS} acceleration in g of vehicle {veh}"))
-        for ok, field, value, allowed in rules:  # the given curves
+        for ok, name, value, allowed in rules:  # the given curves
             if not ok:
-                raise InputError(field, value, allowed)
+                raise InputError(name, value, allowed)
         description = "given curves " + CHANNEL_SEPARATOR.join(
             f"{test.row(c)['SENATT']} {LATERAL_AXIS} curve {c}" for c in curves)
         points = [test.row(c)["SENATT"] for c in curves]

@@ -550,9 +550,9 @@ class CrashTest:
                   f"{meaning.lower()}; pass allow_flagged=True to read it anyway"),
                  (number in self._signal_files, "signal file", self._expected_files.get(number, "?"),
                   "a present file (this curve is listed but has no signal file; see missing_channels())"))
-        for ok, field, value, allowed in rules:  # what a curve needs to be read, in order
+        for ok, what, value, allowed in rules:  # what a curve needs to be read, in order
             if not ok:
-                raise InputError(f"{self.source}: curve {number} {field}", value, allowed)
+                raise InputError(f"{self.source}: curve {number} {what}", value, allowed)
         if number in self._cache:
             return self._cache[number]
         t_s, values = self._reader(row)

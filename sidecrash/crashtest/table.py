@@ -115,7 +115,8 @@ def _number_schema(kind: str, unit: str, minimum: float | None, maximum: float |
     noun = "a whole number" if kind == "integer" else what
     unit_text = f" [{unit}]" if unit else ""
     hint = f" (unit {unit} is in the column name; write the value without a unit)" if unit else ""
-    node["x-allowed"] = f"{noun} {' and '.join(bounds)}{unit_text}".replace("  ", " ").rstrip() + " or an empty cell" + hint
+    words = f"{noun} {' and '.join(bounds)}{unit_text}".replace("  ", " ").rstrip()
+    node["x-allowed"] = f"{words} or an empty cell{hint}"
     return node
 
 

@@ -269,7 +269,8 @@ def parse_headers(path: Path) -> tuple[dict, dict | None, dict, _UdsCurve]:
     hint = (f"; the other byte order gives NFP={swap_nfp}, NLP={swap_nlp}: the byte order does not match NUMFORM"
             if _plausible_index_pair(swap_nfp, swap_nlp) else "")
     rules = ((_plausible_index_pair(nfp, nlp), "NFP", f"NFP={nfp}, NLP={nlp}",
-              f"NFP <= NLP with |NFP|, |NLP| <= {UDS_MAX_PLAUSIBLE_INDEX} in the byte order of NUMFORM {numform!r}{hint}"),
+              f"NFP <= NLP with |NFP|, |NLP| <= {UDS_MAX_PLAUSIBLE_INDEX} in the byte order of "
+              f"NUMFORM {numform!r}{hint}"),
              (chanform != "Y" or (math.isfinite(curve["DEL"]) and curve["DEL"] > 0.0), "DEL", curve["DEL"],
               "a sample interval > 0 [s]"))
     for ok, name, value, allowed in rules:  # the numeric rules of the curve record
