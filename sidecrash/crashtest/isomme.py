@@ -369,14 +369,9 @@ def is_mme(path: str | os.PathLike) -> bool:
     return find_mme(path) is not None
 
 
-def _channel_folder(mme: Path) -> Path:
-    folders = [p for p in mme.parent.iterdir()
-               if p.is_dir() and p.name.lower() == _CHANNEL_FOLDER]
-    if not folders:
-        raise InputError(f"{mme.parent}: Channel folder", "missing",
-                         f"a Channel/ folder beside {mme.name} holding {mme.stem}.chn and the "
-                         f"channel files {mme.stem}.001 ...")
-    return folders[0]
+def _channel_folder(mme: Path) -> Path | None:
+    """The ``Channel/`` folder beside ``mme`` (any case), None when there is none."""
+    return next((p for p in mme.parent.iterdir() if p.is_dir() and p.name.lower() == _CHANNEL_FOLDER), None)
 
 
 def _by_lower_name(folder: Path) -> dict[str, Path]:
@@ -587,18 +582,23 @@ def read_mme(path: str | os.PathLike) -> CrashTest:
         time channel, a time base off the sampling grid, a wrong number of values.
     """
     mme = find_mme(path)
-    if mme is None:
-        raise InputError("path", str(path), "an ISO-MME <test>.mme file or a folder holding one")
+    folder = None if mme is None else _channel_folder(mme)
+    files = {} if folder is None else _by_lower_name(folder)
+    stem = "" if mme is None else mme.stem
+    chn = files.get(f"{stem}{_CHN_SUFFIX}".lower())
+    rules = ((mme is not None, "path", str(path), "an ISO-MME <test>.mme file or a folder holding one"),
+             (folder is not None, f"{None if mme is None else mme.parent}: Channel folder", "missing",
+              f"a Channel/ folder beside {None if mme is None else mme.name} holding {stem}.chn and the "
+              f"channel files {stem}.001 ..."),
+             (chn is not None, f"{folder}: channel list", f"{stem}{_CHN_SUFFIX} missing",
+              f"the channel list {None if folder is None else folder.name}/{stem}.chn"))
+    for ok, field, value, allowed in rules:  # the files of the ISO-MME layout, in order
+        if not ok:
+            raise InputError(field, value, allowed)
     text = _read_text(mme)
     entries, _ = parse_header(text.splitlines(), mme)
     header = _Header(entries, mme)
     test_no = _test_number(mme, header)
-    folder = _channel_folder(mme)
-    files = _by_lower_name(folder)
-    chn = files.get(f"{mme.stem}{_CHN_SUFFIX}".lower())
-    if chn is None:
-        raise InputError(f"{folder}: channel list", f"{mme.stem}{_CHN_SUFFIX} missing",
-                         f"the channel list {folder.name}/{mme.stem}.chn")
     chn_entries, _ = parse_header(_read_text(chn).splitlines(), chn)
     chn_header = _Header(chn_entries, chn)
     listed: list[tuple[int, str, str, int]] = []
