@@ -232,12 +232,9 @@ class MetricOptions:
         with the parameter set loaded, a crush profile mapping and CRASH3 coefficients built;
         errors are named ``where.<option>``."""
         values = dict(options or {})
-        if "params" in values:
-            try:
+        with named_errors(where):  # a bad parameter set is named where.params (or where.<file>: key)
+            if "params" in values:
                 load_parameter_set(values["params"])
-            except InputError as exc:
-                raise InputError(f"{where}.params", exc.value, exc.allowed) from None
-        with named_errors(where):
             if isinstance(values.get("crush"), Mapping):
                 values["crush"] = profile_from_spec(values["crush"], "crush", source="experiments config")
             if values.get("crash3") is not None:
