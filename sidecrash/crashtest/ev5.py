@@ -63,21 +63,20 @@ def _where(path: Path, line_no: int | None, what: str) -> str:
     return f"{path}:{line_no}: {what}" if line_no is not None else f"{path}: {what}"
 
 
-def _split_record(path: Path, line_no: int, line: str, table: Table) -> list[str]:
-    """Split one EV5 record into exactly ``len(table.fields)`` stripped fields."""
-    parts = line.split(EV5_DELIMITER)
-    n_fields = len(table.fields)
-    if len(parts) == n_fields + 1 and parts[-1].strip() == "":
-        parts = parts[:-1]  # trailing delimiter
+def _split_fields(path: Path, line_no: int, line: str, delimiter: str, n_fields: int, what: str,
+                 allowed: str, *, noun: str = "field", trailing: bool = False) -> list[str]:
+    """Split one line (an EV5 record, a signal-file line) into exactly ``n_fields`` stripped
+    fields, else one InputError naming ``file:line: what`` and, for a line without
+    ``delimiter`` but with another one, the wrong delimiter. ``trailing`` accepts one trailing
+    delimiter."""
+    parts = line.split(delimiter)
+    if trailing and len(parts) == n_fields + 1 and parts[-1].strip() == "":
+        parts = parts[:-1]
     if len(parts) != n_fields:
-        allowed = f"{n_fields} fields separated by '{EV5_DELIMITER}'"
-        if EV5_DELIMITER not in line:
-            used = [d for d in _OTHER_DELIMITERS if d != EV5_DELIMITER and d in line]
-            if used:
-                allowed += f" (this line has no '{EV5_DELIMITER}' but contains {used[0]!r}:" \
-                           " wrong delimiter)"
-        raise InputError(_where(path, line_no, f"{table.section} record"),
-                         f"{len(parts)} field(s): {line[:_ECHO_CHARS]!r}", allowed)
+        used = [d for d in _OTHER_DELIMITERS if d != delimiter and d in line.strip()]
+        if delimiter not in line and used:
+            allowed += f" (this line has no {delimiter!r} but contains {used[0]!r}: wrong delimiter)"
+        raise InputError(_where(path, line_no, what), f"{len(parts)} {noun}(s): {line[:_ECHO_CHARS]!r}", allowed)
     return [p.strip() for p in parts]
 
 
@@ -147,59 +146,52 @@ def parse_ev5(path: Path) -> tuple[int, list[str], dict[str, pd.DataFrame], dict
         line = raw.rstrip("\r")
         stripped = line.strip()
         marker = _SECTION_RE.match(stripped)
+        name = marker.group(1).strip() if marker else None
+        is_record = not marker and stripped != "" and not stripped.startswith("#")
+        rules = ((name not in marker_line, "section marker", stripped,
+                  f"each section once (first at line {marker_line.get(name)})"),
+                 (not is_record or current not in (None, "END"), "record", stripped[:_ECHO_CHARS],
+                  "nothing after '----- END -----'" if current else
+                  "'#' comments or a section marker such as '----- TEST -----' before the first record"))
+        for ok, what, value, allowed in rules:  # what this line may be here
+            if not ok:
+                raise InputError(_where(path, line_no, what), value, allowed)
         if marker:
-            name = marker.group(1).strip()
-            if name in marker_line:
-                raise InputError(_where(path, line_no, "section marker"), stripped,
-                                 f"each section once (first at line {marker_line[name]})")
             marker_line[name] = line_no
             records[name] = []
             current = name
-            continue
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
+        elif stripped.startswith("#"):
             comments.append(stripped)
-            continue
-        if current is None or current == "END":
-            raise InputError(_where(path, line_no, "record"), stripped[:_ECHO_CHARS],
-                             "nothing after '----- END -----'" if current else
-                             "'#' comments or a section marker such as '----- TEST -----' before the first record")
-        records[current].append((line_no, line))
+        elif is_record:
+            records[current].append((line_no, line))
     missing = [name for name in REQUIRED_SECTIONS if name not in marker_line]
-    if missing:
-        raise InputError(f"{path}: section", f"----- {missing[0]} -----",
-                         "an EV5 file with all of the sections "
-                         + ", ".join(REQUIRED_SECTIONS) + f" (missing: {', '.join(missing)})")
+    single = next((t.section for t in TABLES if t.single and len(records.get(t.section, [])) != 1), None)
+    by_name = _EV5_NAME_RE.match(path.name)
+    test_no = next((int(found.group(1)) for found in map(_TEST_NO_RE.search, comments) if found),
+                   int(by_name.group(1)) if by_name else None)
+    rules = ((not missing, f"{path}: section", f"----- {missing[0]} -----" if missing else None,
+              "an EV5 file with all of the sections " + ", ".join(REQUIRED_SECTIONS)
+              + f" (missing: {', '.join(missing)})"),
+             (single is None, _where(path, marker_line.get(single), f"{single} section"),
+              f"{len(records.get(single, []))} records", "exactly one record"),
+             (test_no is not None, f"{path}: test number", None,
+              "a '# ... Test Number: N' comment or a file name v<N>.EV5"))
+    for ok, field, value, allowed in rules:  # the file's structure, before its records
+        if not ok:
+            raise InputError(field, value, allowed)
 
     tables: dict[str, pd.DataFrame] = {}
     curve_line: dict[int, int] = {}
     for table in TABLES:
         rows = []
         for line_no, line in records.get(table.section, []):
-            parts = _split_record(path, line_no, line, table)
+            parts = _split_fields(path, line_no, line, EV5_DELIMITER, len(table.fields), f"{table.section} record",
+                                  f"{len(table.fields)} fields separated by '{EV5_DELIMITER}'", trailing=True)
             rows.append({name: _convert(path, line_no, table, name, value)
                          for name, value in zip(table.fields, parts)})
             if table.section == "INSTRUMENTATION":
                 _check_instrumentation_row(path, line_no, rows[-1], curve_line)
-        if table.single and len(rows) != 1:
-            where = marker_line.get(table.section)
-            raise InputError(_where(path, where, f"{table.section} section"),
-                             f"{len(rows)} records", "exactly one record")
         tables[table.attribute] = frame(table, rows)
-
-    test_no = None
-    for comment in comments:
-        found = _TEST_NO_RE.search(comment)
-        if found:
-            test_no = int(found.group(1))
-            break
-    if test_no is None:
-        by_name = _EV5_NAME_RE.match(path.name)
-        if not by_name:
-            raise InputError(f"{path}: test number", None,
-                             "a '# ... Test Number: N' comment or a file name v<N>.EV5")
-        test_no = int(by_name.group(1))
     return test_no, comments, tables, curve_line
 
 
@@ -231,40 +223,35 @@ def read_signal(path: Path, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndar
     lines = text.split("\n")
     while lines and lines[-1].strip() == "":
         lines.pop()
-    provenance = (f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
-                  f"(INSTRUMENTATION row of curve {row['CURNO']})")
-    if len(lines) != n_expected:
-        short = len(lines) < n_expected
-        raise InputError(_where(path, (len(lines) if short else n_expected) + 1, "line count"),
-                         f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines", provenance)
-    t_file = np.empty(n_expected)
-    values = np.empty(n_expected)
+    table = np.full((len(lines), len(SIGNAL_COLUMNS)), math.nan)
+    bad = None  # (line, column, text, number) of the first cell that is not a finite number
     for index, raw in enumerate(lines):
-        line_no = index + 1
         line = raw.rstrip("\r")
-        parts = line.split(SIGNAL_DELIMITER)
-        if len(parts) != len(SIGNAL_COLUMNS):
-            allowed = f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)"
-            if SIGNAL_DELIMITER not in line:
-                used = [d for d in _OTHER_DELIMITERS
-                        if d != SIGNAL_DELIMITER and d in line.strip()]
-                if used:
-                    allowed += f"; this line has no TAB but {used[0]!r}: wrong delimiter"
-            raise InputError(_where(path, line_no, "columns"),
-                             f"{len(parts)} column(s): {line[:_ECHO_CHARS]!r}", allowed)
-        for column, text_value, target in zip(SIGNAL_COLUMNS, parts, (t_file, values)):
-            number = _parse_float(text_value)
-            if number is None or not math.isfinite(number):
-                raise InputError(_where(path, line_no, column), text_value,
-                                 "a number" if number is None else "a finite number")
-            target[index] = number
+        parts = _split_fields(path, index + 1, line, SIGNAL_DELIMITER, len(SIGNAL_COLUMNS), "columns",
+                              f"{len(SIGNAL_COLUMNS)} TAB-separated columns (time [s], value)", noun="column")
+        numbers = [_parse_float(text_value) for text_value in parts]
+        table[index] = [math.nan if x is None else x for x in numbers]
+        if bad is None and not np.all(np.isfinite(table[index])):
+            column = int(np.flatnonzero(~np.isfinite(table[index]))[0])
+            bad = (index + 1, SIGNAL_COLUMNS[column], parts[column], numbers[column])
+    t_file, values = np.ascontiguousarray(table[:, 0]), np.ascontiguousarray(table[:, 1])
+    bad_line, bad_column, bad_text, bad_number = bad or (None, "", None, 0.0)
     t_s = np.arange(nfp, nlp + 1) * (delt_us * S_PER_US)
     tolerance = TIME_MATCH_FRACTION_OF_DELT * delt_us * S_PER_US
-    off = np.flatnonzero(np.abs(t_file - t_s) > tolerance)
-    if off.size:
-        k = int(off[0])
-        raise InputError(_where(path, k + 1, "time"), float(t_file[k]),
-                         f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us")
+    count_ok = len(lines) == n_expected
+    off = np.flatnonzero(np.abs(t_file - t_s) > tolerance) if count_ok and bad is None else np.array([], int)
+    k = int(off[0]) if off.size else 0
+    short = len(lines) < n_expected
+    rules = ((count_ok, (len(lines) if short else n_expected) + 1, "line count",
+              f"end of file after {len(lines)} lines" if short else f"{len(lines)} lines",
+              f"NLP - NFP + 1 = {nlp} - ({nfp}) + 1 = {n_expected} lines "
+              f"(INSTRUMENTATION row of curve {row['CURNO']})"),
+             (bad is None, bad_line, bad_column, bad_text, "a number" if bad_number is None else "a finite number"),
+             (not off.size, k + 1, "time", float(t_file[k]) if off.size else None,
+              f"{t_s[k]:.6f} s = (NFP + {k}) x DELT = ({nfp} + {k}) x {delt_us:g} us" if off.size else ""))
+    for ok, line_no, what, value, allowed in rules:  # the lines: their count, their numbers, their times
+        if not ok:
+            raise InputError(_where(path, line_no, what), value, allowed)
     return t_s, values
 
 

@@ -287,24 +287,27 @@ class _Header:
 
     def check(self, ok: bool, name: str, value: Any, allowed: str) -> None:
         """The one error of a header line: unless ``ok``, one InputError naming the file, the
-        line of ``name`` and ``name``."""
+        line of ``name`` (when the file has it) and ``name``."""
         if not ok:
-            raise InputError(f"{self.path}:{self.line(name)}: {name}", value, allowed)
+            line = self.line(name)
+            raise InputError(f"{self.path}{'' if line is None else f':{line}'}: {name}", value, allowed)
 
     def number(self, name: str, *, integer: bool = False, required: bool = False):
+        """The value of line ``name`` as a finite number (an int with ``integer``), None when the
+        line is absent and not ``required``; else one error by :meth:`check`."""
         text = self.get(name)
-        where = f"{self.path}:{self.line(name) or '?'}: {name}"
-        if text is None:
-            if required:
-                raise InputError(f"{self.path}: {name}", None, "a value (the line is required)")
-            return None
         try:
-            value = float(text)
+            value = None if text is None else float(text)
         except ValueError:
             value = None
-        if value is None or not math.isfinite(value) or (integer and value != int(value)):
-            raise InputError(where, text, "an integer" if integer else "a number" if value is None
-                             else "a finite number")
+        good = value is not None and math.isfinite(value) and not (integer and value != int(value))
+        rules = ((text is not None or not required, "a value (the line is required)"),
+                 (text is None or good, "an integer" if integer else "a number" if value is None
+                  else "a finite number"))
+        for ok, allowed in rules:
+            self.check(ok, name, text, allowed)
+        if text is None:
+            return None
         return int(value) if integer else value
 
 
@@ -366,14 +369,9 @@ def is_mme(path: str | os.PathLike) -> bool:
     return find_mme(path) is not None
 
 
-def _channel_folder(mme: Path) -> Path:
-    folders = [p for p in mme.parent.iterdir()
-               if p.is_dir() and p.name.lower() == _CHANNEL_FOLDER]
-    if not folders:
-        raise InputError(f"{mme.parent}: Channel folder", "missing",
-                         f"a Channel/ folder beside {mme.name} holding {mme.stem}.chn and the "
-                         f"channel files {mme.stem}.001 ...")
-    return folders[0]
+def _channel_folder(mme: Path) -> Path | None:
+    """The ``Channel/`` folder beside ``mme`` (any case), None when there is none."""
+    return next((p for p in mme.parent.iterdir() if p.is_dir() and p.name.lower() == _CHANNEL_FOLDER), None)
 
 
 def _by_lower_name(folder: Path) -> dict[str, Path]:
@@ -517,6 +515,15 @@ def _instrument_row(number: int, code: Code, name: str, header: _Header | None,
     return row, scale
 
 
+def _parse_finite(text: str) -> float | None:
+    """``float(text)`` when it is a finite number, else None."""
+    try:
+        value = float(text)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
 def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """Read the values of one channel file and check their count against its header."""
     nfp, nlp, delt_us = int(row["NFP"]), int(row["NLP"]), float(row["DELT"])
@@ -524,25 +531,24 @@ def _read_values(info: _ChannelFile, row: Mapping[str, Any]) -> tuple[np.ndarray
     lines = _read_text(info.path).splitlines()[info.first_data_line:]
     while lines and not lines[-1].strip():
         lines.pop()
-    if len(lines) != n_expected:
-        raise InputError(f"{info.path}: values", f"{len(lines)} lines",
-                         f"{n_expected} values, one per line (Number of samples)")
     try:
         values = np.array([line.strip() for line in lines], dtype=float)
     except ValueError:
         values = None
+    bad = None  # index of the first line that is not a finite number
     if values is None or not np.all(np.isfinite(values)):
-        for k, line in enumerate(lines):
-            text = line.strip()
-            try:
-                ok = math.isfinite(float(text))
-            except ValueError:
-                ok = False
-            if not ok:
-                allowed = ("a finite number (NOVALUE: a missing sample, not read)"
-                           if text.upper() == NOVALUE else "a finite number")
-                raise InputError(f"{info.path}:{info.first_data_line + k + 1}: value", text,
-                                 allowed)
+        bad = next((k for k, line in enumerate(lines) if _parse_finite(line.strip()) is None), None)
+        if bad is None:  # numbers that float() reads and numpy does not (1_000)
+            values = np.array([float(line) for line in lines])
+    text = lines[bad].strip() if bad is not None else ""
+    rules = ((len(lines) == n_expected, f"{info.path}: values", f"{len(lines)} lines",
+              f"{n_expected} values, one per line (Number of samples)"),
+             (bad is None, f"{info.path}:{info.first_data_line + (bad or 0) + 1}: value", text,
+              "a finite number (NOVALUE: a missing sample, not read)" if text.upper() == NOVALUE
+              else "a finite number"))
+    for ok, field, value, allowed in rules:  # the count of the values, then each value
+        if not ok:
+            raise InputError(field, value, allowed)
     values = values * info.scale if info.scale != 1.0 else values
     t_s = np.arange(nfp, nlp + 1) * (delt_us * S_PER_US)
     return t_s, values
@@ -576,18 +582,23 @@ def read_mme(path: str | os.PathLike) -> CrashTest:
         time channel, a time base off the sampling grid, a wrong number of values.
     """
     mme = find_mme(path)
-    if mme is None:
-        raise InputError("path", str(path), "an ISO-MME <test>.mme file or a folder holding one")
+    folder = None if mme is None else _channel_folder(mme)
+    files = {} if folder is None else _by_lower_name(folder)
+    stem = "" if mme is None else mme.stem
+    chn = files.get(f"{stem}{_CHN_SUFFIX}".lower())
+    rules = ((mme is not None, "path", str(path), "an ISO-MME <test>.mme file or a folder holding one"),
+             (folder is not None, f"{None if mme is None else mme.parent}: Channel folder", "missing",
+              f"a Channel/ folder beside {None if mme is None else mme.name} holding {stem}.chn and the "
+              f"channel files {stem}.001 ..."),
+             (chn is not None, f"{folder}: channel list", f"{stem}{_CHN_SUFFIX} missing",
+              f"the channel list {None if folder is None else folder.name}/{stem}.chn"))
+    for ok, field, value, allowed in rules:  # the files of the ISO-MME layout, in order
+        if not ok:
+            raise InputError(field, value, allowed)
     text = _read_text(mme)
     entries, _ = parse_header(text.splitlines(), mme)
     header = _Header(entries, mme)
     test_no = _test_number(mme, header)
-    folder = _channel_folder(mme)
-    files = _by_lower_name(folder)
-    chn = files.get(f"{mme.stem}{_CHN_SUFFIX}".lower())
-    if chn is None:
-        raise InputError(f"{folder}: channel list", f"{mme.stem}{_CHN_SUFFIX} missing",
-                         f"the channel list {folder.name}/{mme.stem}.chn")
     chn_entries, _ = parse_header(_read_text(chn).splitlines(), chn)
     chn_header = _Header(chn_entries, chn)
     listed: list[tuple[int, str, str, int]] = []
@@ -595,8 +606,7 @@ def read_mme(path: str | os.PathLike) -> CrashTest:
         found = _CHANNEL_NAME_RE.match(name)
         if not found:
             continue
-        if value is None:
-            raise InputError(f"{chn}:{line_no}: {name}", value, "<channel code> / <name>")
+        chn_header.check(value is not None, name, value, "<channel code> / <name>")
         code_text, _, channel_name = value.partition("/")
         code_text = code_text.split()[0] if code_text.split() else code_text
         listed.append((int(found.group(1)), code_text, channel_name.strip(), line_no))

@@ -111,20 +111,19 @@ def require_side_test(test: CrashTest) -> int:
     """
     config = str(test.test["TSTCFN"].iloc[0]).strip().upper() if len(test.test) else ""
     numbers = [int(n) for n in test.vehicles["VEHNO"]]
-    if config not in SIDE_TEST_CONFIGURATIONS:
-        described = CONFIGURATION_DESCRIPTIONS.get(config, "unknown configuration")
-        accepted = ", ".join(f"{c} = {CONFIGURATION_DESCRIPTIONS[c]}"
-                             for c in SIDE_TEST_CONFIGURATIONS)
-        raise InputError(
-            f"{test.source}: TEST.TSTCFN", config,
-            f"a front-to-side test ({accepted}) "
-            f"with a struck vehicle {STRUCK_VEHICLE_NO}; test {test.test_no} is {config} "
-            f"({described}) with vehicle(s) {numbers}: not a side test, no struck vehicle "
-            f"{STRUCK_VEHICLE_NO}")
-    if STRUCK_VEHICLE_NO not in numbers:
-        raise InputError(f"{test.source}: VEHICLE.VEHNO", numbers,
-                         f"a struck vehicle {STRUCK_VEHICLE_NO} in the VEHICLE table of this "
-                         f"{config} test (vehicle 1 is the bullet)")
+    described = CONFIGURATION_DESCRIPTIONS.get(config, "unknown configuration")
+    accepted = ", ".join(f"{c} = {CONFIGURATION_DESCRIPTIONS[c]}" for c in SIDE_TEST_CONFIGURATIONS)
+    rules = ((config in SIDE_TEST_CONFIGURATIONS, "TEST.TSTCFN", config,
+              f"a front-to-side test ({accepted}) "
+              f"with a struck vehicle {STRUCK_VEHICLE_NO}; test {test.test_no} is {config} "
+              f"({described}) with vehicle(s) {numbers}: not a side test, no struck vehicle "
+              f"{STRUCK_VEHICLE_NO}"),
+             (STRUCK_VEHICLE_NO in numbers, "VEHICLE.VEHNO", numbers,
+              f"a struck vehicle {STRUCK_VEHICLE_NO} in the VEHICLE table of this "
+              f"{config} test (vehicle 1 is the bullet)"))
+    for ok, key, value, allowed in rules:  # in order: the configuration, then its vehicle
+        if not ok:
+            raise InputError(f"{test.source}: {key}", value, allowed)
     return STRUCK_VEHICLE_NO
 
 
@@ -342,16 +341,17 @@ def struck_car_kinematics(test: CrashTest, *, vehicle: int | None = None,
             else finite("mass_kg", mass_kg, minimum=0.0, exclusive=True, unit="kg"))
     if channels is not None:
         curves = [int(c) for c in channels]
-        if not curves:
-            raise InputError("channels", list(channels), "at least one curve number")
-        for c in curves:
-            row = test.row(c)
-            if int(row["VEHNO"]) != veh or str(row["AXIS"]).strip().upper() != LATERAL_AXIS \
-                    or not _is_g(test, c):
-                raise InputError(f"{test.source}: curve {c}",
-                                 f"VEHNO {row['VEHNO']}, AXIS {row['AXIS']}, YUNITS "
-                                 f"{row['YUNITS']}",
-                                 f"a {LATERAL_AXIS} acceleration in g of vehicle {veh}")
+        rows = {c: test.row(c) for c in curves}
+        wrong = next((c for c, row in rows.items() if int(row["VEHNO"]) != veh
+                      or str(row["AXIS"]).strip().upper() != LATERAL_AXIS or not _is_g(test, c)), None)
+        rules = ((bool(curves), "channels", list(channels), "at least one curve number"),
+                 (wrong is None, f"{test.source}: curve {wrong}",
+                  None if wrong is None else f"VEHNO {rows[wrong]['VEHNO']}, AXIS {rows[wrong]['AXIS']}, "
+                                             f"YUNITS {rows[wrong]['YUNITS']}",
+                  f"a {LATERAL_AXIS} acceleration in g of vehicle {veh}"))
+        for ok, name, value, allowed in rules:  # the given curves
+            if not ok:
+                raise InputError(name, value, allowed)
         description = "given curves " + CHANNEL_SEPARATOR.join(
             f"{test.row(c)['SENATT']} {LATERAL_AXIS} curve {c}" for c in curves)
         points = [test.row(c)["SENATT"] for c in curves]

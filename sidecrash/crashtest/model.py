@@ -328,12 +328,12 @@ def seat_code(seat: Any) -> str:
 
 
 def finite(field_name: str, value: Any, *, minimum: float | None = None,
-           exclusive: bool = False, maximum: float | None = None, unit: str = "",
-           allowed: str | None = None) -> float:
+           exclusive: bool = False, maximum: float | None = None, exclusive_maximum: bool = False,
+           unit: str = "", allowed: str | None = None) -> float:
     """``value`` as a finite float within the bounds, or one :class:`InputError` naming
     ``field_name``, the value and the range (booleans and None are not numbers).
 
-    ``exclusive`` makes the lower bound strict; the upper bound is inclusive; ``allowed``
+    ``exclusive`` makes the lower bound strict, ``exclusive_maximum`` the upper one; ``allowed``
     replaces the generated text of what is allowed (to say what the number is).  This is the
     one range check of the crash-test modules (crush depths [m], widths [m], masses [kg],
     times [s]).
@@ -342,7 +342,7 @@ def finite(field_name: str, value: Any, *, minimum: float | None = None,
     if minimum is not None:
         bounds.append(f"{'>' if exclusive else '>='} {minimum:g}")
     if maximum is not None:
-        bounds.append(f"<= {maximum:g}")
+        bounds.append(f"{'<' if exclusive_maximum else '<='} {maximum:g}")
     if allowed is None:
         allowed = "a finite number" + (" " + " and ".join(bounds) if bounds else "") + (
             f" [{unit}]" if unit else "")
@@ -354,7 +354,7 @@ def finite(field_name: str, value: Any, *, minimum: float | None = None,
             pass
     inside = (math.isfinite(x)
               and (minimum is None or (x > minimum if exclusive else x >= minimum))
-              and (maximum is None or x <= maximum))
+              and (maximum is None or (x < maximum if exclusive_maximum else x <= maximum)))
     if not inside:
         raise InputError(field_name, value, allowed)
     return x
@@ -370,14 +370,21 @@ def named_errors(prefix: str, separator: str = ".") -> Iterator[None]:
         raise InputError(f"{prefix}{separator}{exc.field}", exc.value, exc.allowed) from None
 
 
+def first_row(table: pd.DataFrame, selected: Any, field: str, value: Any, allowed: str) -> Mapping[str, Any]:
+    """The first row of ``table`` where the boolean Series ``selected`` holds, as a mapping
+    field -> value; none: one :class:`InputError` naming ``field`` (a key of the test's tables,
+    ``<source>: VEHICLE.VEHNO``), ``value`` and what is listed (``allowed``)."""
+    rows = table[selected]
+    if rows.empty:
+        raise InputError(field, value, allowed)
+    return rows.iloc[0].to_dict()
+
+
 def vehicle_row(test: "CrashTest", vehicle: int) -> Mapping[str, Any]:
     """The VEHICLE record of vehicle ``vehicle`` (VEHNO) as a mapping field -> value."""
-    rows = test.vehicles[test.vehicles["VEHNO"] == int(vehicle)]
-    if rows.empty:
-        raise InputError(f"{test.source}: VEHICLE.VEHNO", int(vehicle),
-                         "a vehicle listed in the VEHICLE table: "
-                         + ", ".join(str(int(n)) for n in test.vehicles["VEHNO"]))
-    return rows.iloc[0].to_dict()
+    return first_row(test.vehicles, test.vehicles["VEHNO"] == int(vehicle), f"{test.source}: VEHICLE.VEHNO",
+                     int(vehicle), "a vehicle listed in the VEHICLE table: "
+                     + ", ".join(str(int(n)) for n in test.vehicles["VEHNO"]))
 
 
 def frame(table: Table, rows: list[dict]) -> pd.DataFrame:
@@ -537,19 +544,17 @@ class CrashTest:
         row = self.row(curve_no)
         number = int(curve_no)
         status = row["DASTAT"]
-        if status not in USABLE_STATUSES and not allow_flagged:
-            meaning = DATA_STATUS_DESCRIPTIONS.get(status, "unknown status")
-            raise InputError(
-                f"{self.source}: curve {number} DASTAT", status,
-                f"a usable data status ({', '.join(USABLE_STATUSES)}); {status!r} means "
-                f"{meaning.lower()}; pass allow_flagged=True to read it anyway")
+        meaning = DATA_STATUS_DESCRIPTIONS.get(status, "unknown status")
+        rules = ((status in USABLE_STATUSES or allow_flagged, "DASTAT", status,
+                  f"a usable data status ({', '.join(USABLE_STATUSES)}); {status!r} means "
+                  f"{meaning.lower()}; pass allow_flagged=True to read it anyway"),
+                 (number in self._signal_files, "signal file", self._expected_files.get(number, "?"),
+                  "a present file (this curve is listed but has no signal file; see missing_channels())"))
+        for ok, what, value, allowed in rules:  # what a curve needs to be read, in order
+            if not ok:
+                raise InputError(f"{self.source}: curve {number} {what}", value, allowed)
         if number in self._cache:
             return self._cache[number]
-        if number not in self._signal_files:
-            raise InputError(f"{self.source}: curve {number} signal file",
-                             self._expected_files.get(number, "?"),
-                             "a present file (this curve is listed but has no signal file; "
-                             "see missing_channels())")
         t_s, values = self._reader(row)
         t_s.setflags(write=False)  # cached and shared: read-only
         values.setflags(write=False)
@@ -636,11 +641,9 @@ class CrashTest:
         veh = self.struck_vehicle_no() if vehicle is None else int(vehicle)
         code = seat_code(seat)
         occ = self.occupants
-        match = occ[(occ["VEHNO"] == veh) & (occ["OCCLOC"].map(norm_text) == code)]
-        if match.empty:
-            raise InputError(f"{self.source}: OCCUPANT seat", code,
-                             f"a seat listed for vehicle {veh}")
-        return str(match["OCCTYP"].iloc[0])
+        row = first_row(occ, (occ["VEHNO"] == veh) & (occ["OCCLOC"].map(norm_text) == code),
+                        f"{self.source}: OCCUPANT seat", code, f"a seat listed for vehicle {veh}")
+        return str(row["OCCTYP"])
 
     def pick_channel(self, *, vehicle: int, attachment: str, location: Any,
                      axis: str | None = None, units: Iterable[str] | None = None) -> int:
