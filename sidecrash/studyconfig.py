@@ -45,6 +45,9 @@ __all__ = [
     "section_schema",
     "section_defaults",
     "check_section",
+    "ORDERED_KEYS",
+    "NON_EMPTY_ONE_OF",
+    "cross_key_schema",
 ]
 
 #: The workflow's config schema (in a source checkout of sidecrash).
@@ -384,6 +387,49 @@ def check_section(value: Any, section: str, key: str | None = None) -> None:
             allowed = f"a list of values, each {exc.allowed}"
         field_name = where + "".join(f"[{p}]" if p.isdigit() else f".{p}" for p in parts)
         raise InputError(field_name, bad, allowed) from None
+    if key is None and section in ORDERED_KEYS:
+        validate(value, cross_key_schema(value, section), section)
+
+
+#: Rules across the keys of a config section that its static schema cannot state: per section,
+#: (lower key, upper key, strict) of values that must be ordered (``upper >= lower``, or ``>``
+#: when strict); keys of nested mappings as tuples (``("impact_energy_kJ", "max")``).
+ORDERED_KEYS: dict[str, tuple[tuple[tuple[str, ...], tuple[str, ...], bool], ...]] = {
+    "study": (
+        (("striking_speed_kmh", "min"), ("striking_speed_kmh", "max"), False),
+        (("striking_mass_kg", "min"), ("striking_mass_kg", "max"), False),
+        (("impact_energy_kJ", "min"), ("impact_energy_kJ", "max"), False),
+    ),
+    "fit": ((("E_SI_min_kJ",), ("E_SI_max_kJ",), True),),
+}
+
+#: Per section, lists of which at least one must be non-empty, and what the message says.
+NON_EMPTY_ONE_OF: dict[str, tuple[tuple[str, ...], str]] = {
+    "fit": (("head_ais_levels", "torso_ais_levels"), "at least one AIS level in head_ais_levels or torso_ais_levels"),
+}
+
+
+def cross_key_schema(config: Mapping[str, Any], section: str) -> dict[str, Any]:
+    """The schema of the rules across the keys of one (schema-valid) config section: each
+    ordered pair of :data:`ORDERED_KEYS` as a bound on the upper key taken from the lower one's
+    value [same unit], the lists of :data:`NON_EMPTY_ONE_OF` as a ``not`` of all of them empty.
+
+    Validated by :func:`check_section` after the section's own schema, so a violation is named
+    as ``section.key``: ``fit.E_SI_max_kJ: got 10; allowed: a number > fit.E_SI_min_kJ = 30``.
+    """
+    schema: dict[str, Any] = {}
+    for lower, upper, strict in ORDERED_KEYS.get(section, ()):
+        bound = float(_value_at(config, lower))
+        node = schema
+        for part in upper:
+            node = node.setdefault("properties", {}).setdefault(part, {})
+        node["exclusiveMinimum" if strict else "minimum"] = bound
+        node["x-allowed"] = f"a number {'>' if strict else '>='} {section}.{'.'.join(lower)} = {bound:g}"
+    if section in NON_EMPTY_ONE_OF:
+        keys, allowed = NON_EMPTY_ONE_OF[section]
+        schema["not"] = {"properties": {key: {"maxItems": 0} for key in keys}, "required": list(keys)}
+        schema["x-allowed"] = allowed
+    return schema
 
 
 def load_study_config(paths: Sequence[str | Path], overrides: Mapping[str, Any] | None = None,

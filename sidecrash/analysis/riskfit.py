@@ -114,14 +114,11 @@ class _FitConfig:
 
 
 def _fit_config(config: Mapping[str, Any]) -> _FitConfig:
-    """The ``fit`` section checked by the schema, then across its keys."""
+    """The ``fit`` section checked by the schema, then across its keys (E_SI_max_kJ > E_SI_min_kJ,
+    at least one AIS level: :data:`sidecrash.studyconfig.ORDERED_KEYS`, ``NON_EMPTY_ONE_OF``)."""
     check_section(config, "fit")
     e_min, e_max = float(config["E_SI_min_kJ"]), float(config["E_SI_max_kJ"])
-    if not e_max > e_min:
-        raise InputError("fit.E_SI_max_kJ", config["E_SI_max_kJ"], f"a number > fit.E_SI_min_kJ = {e_min:g}")
     targets = tuple((region, int(level)) for region in REGIONS for level in sorted(set(config[f"{region}_ais_levels"])))
-    if not targets:
-        raise InputError("fit", dict(config), "at least one AIS level in head_ais_levels or torso_ais_levels")
     return _FitConfig(e_min, e_max, config["cov_type"], float(config["confidence_level"]), targets)
 
 

@@ -121,10 +121,9 @@ MAX_GRID_POINTS = 100_000
 
 
 def _range(name: str, spec: Mapping[str, float]) -> list[float]:
-    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
+    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping (ordered:
+    :func:`~sidecrash.studyconfig.check_section` has applied the section's cross-key rules)."""
     lo, hi, step = float(spec["min"]), float(spec["max"]), float(spec["step"])
-    if hi < lo:
-        raise InputError(f"{name}.max", spec["max"], f"a number >= {name}.min = {lo:g}")
     count = int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
     if count > MAX_GRID_POINTS:
         raise InputError(f"{name}.step", spec["step"],
@@ -209,8 +208,6 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
                          f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)")
     bounds = config["impact_energy_kJ"]
     e_min, e_max = float(bounds["min"]), float(bounds["max"])
-    if e_max < e_min:
-        raise InputError("study.impact_energy_kJ.max", bounds["max"], f"a number >= study.impact_energy_kJ.min = {e_min:g}")
     chunk_size = config["chunk_size"]
 
     axis_values = {
