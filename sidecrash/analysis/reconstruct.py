@@ -31,6 +31,7 @@ from scipy.stats import chi2, norm
 from .. import columns
 from ..errors import InputError
 from .riskfit import curve_row
+from .tables import check_table
 
 __all__ = ["risk_at_energy", "energy_from_risk", "energy_from_outcomes", "REQUIRED_COLUMNS"]
 
@@ -45,10 +46,7 @@ _GRID_POINTS = 401
 def _check_table(coefficients: pd.DataFrame) -> pd.DataFrame:
     """Check the columns; the usable range of each curve is the E_SI its data span
     (``E_SI_data_min_kJ``/``E_SI_data_max_kJ`` when present) within the fit interval."""
-    missing = [c for c in REQUIRED_COLUMNS if c not in coefficients.columns]
-    if missing:
-        raise InputError("coefficients", missing, "a coefficient table with the columns " + ", ".join(REQUIRED_COLUMNS))
-    table = coefficients.copy()
+    table = check_table(coefficients, "a coefficient table", REQUIRED_COLUMNS, "coefficients").copy()
     if "E_SI_data_min_kJ" in table and "E_SI_data_max_kJ" in table:
         table["E_SI_min_kJ"] = np.fmax(table.E_SI_min_kJ, table.E_SI_data_min_kJ)
         table["E_SI_max_kJ"] = np.fmin(table.E_SI_max_kJ, table.E_SI_data_max_kJ)

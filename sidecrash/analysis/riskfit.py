@@ -38,6 +38,7 @@ from ..atomic import atomic_write_csv
 from ..columns import E_SI_kJ, STATUS_COLUMN, ok_rows
 from ..errors import InputError
 from ..studyconfig import check_section, section_defaults
+from .tables import check_table, read_csv_table
 
 __all__ = [
     "DEFAULT_FIT",
@@ -253,9 +254,7 @@ def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
 
 def study_rows(simulations: pd.DataFrame) -> pd.DataFrame:
     """The successful rows of a study (or experiments) table, which must have a status column."""
-    if STATUS_COLUMN not in simulations.columns:
-        raise InputError("simulations", list(simulations.columns)[:8], f"a table with a {STATUS_COLUMN} column")
-    return ok_rows(simulations)
+    return ok_rows(check_table(simulations, "a study table", (STATUS_COLUMN,), "simulations"))
 
 
 def fit_coefficients(simulations: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataFrame:
@@ -280,13 +279,12 @@ def fit_coefficients(simulations: pd.DataFrame, config: Mapping[str, Any]) -> pd
     """
     cfg = _fit_config(config)
     rows = study_rows(simulations)
+    check_table(rows, "a study table", [risk_column(region, level) for region, level in cfg.targets], "simulations")
     energy = rows[E_SI_kJ].to_numpy(dtype=float)
     inside = (energy >= cfg.e_min) & (energy <= cfg.e_max)
     records = []
     for region, level in cfg.targets:
         column = risk_column(region, level)
-        if column not in rows.columns:
-            raise InputError("simulations", column, "a table with the risk column " + column)
         try:
             result = fit_logit(energy[inside], rows[column].to_numpy(dtype=float)[inside], cfg.cov_type)
         except InputError as exc:
@@ -410,17 +408,15 @@ def write_coefficients(frame: pd.DataFrame, path: str | Path) -> Path:
 
 
 def read_coefficients(path: str | Path) -> pd.DataFrame:
-    """Read a coefficient table written by :func:`write_coefficients`."""
-    try:
-        frame = pd.read_csv(path)
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        raise InputError(str(path), type(exc).__name__, "a readable coefficient table (CSV)") from None
-    missing = [c for c in COEFFICIENT_COLUMNS if c not in frame.columns]
-    if missing:
-        raise InputError(str(path), missing, "a coefficient table with the columns " + ", ".join(COEFFICIENT_COLUMNS))
-    if frame.empty:
-        raise InputError(str(path), "no rows", "a coefficient table with at least one fitted curve")
-    return frame
+    """Read a coefficient table written by :func:`write_coefficients`.
+
+    Raises
+    ------
+    InputError
+        A file that is not readable CSV, lacks a column of :data:`COEFFICIENT_COLUMNS` or has
+        no row (:func:`sidecrash.analysis.tables.read_csv_table`).
+    """
+    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, min_rows=1, row="fitted curve")
 
 
 def curve_row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:

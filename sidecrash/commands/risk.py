@@ -30,18 +30,11 @@ BAND_COLUMNS = ("region", "ais_level", "E_SI_kJ", "q05", "q50", "q95")
 
 def read_bands(path: Path):
     """The uncertainty study's risk bands, None when it has not been run, or one InputError."""
-    import pandas as pd
+    from ..analysis.tables import read_csv_table
 
     if not path.exists():
         return None
-    try:
-        bands = pd.read_csv(path)
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        raise InputError("--bands", str(path), f"a readable risk-band table ({type(exc).__name__})") from None
-    missing = [c for c in BAND_COLUMNS if c not in bands.columns]
-    if missing:
-        raise InputError("--bands", str(path), "a risk-band table with the columns " + ", ".join(BAND_COLUMNS))
-    return bands
+    return read_csv_table(path, "a risk-band table", BAND_COLUMNS, field="--bands")
 
 
 def read_table(path: Path):
