@@ -51,6 +51,7 @@ from ..energy import translational_energy_kJ
 from ..errors import InputError
 from ..params import load_parameter_set
 from ..scenario import Scenario
+from ..schema import require_unique, validate
 from ..studyconfig import check_section, section_defaults
 
 __all__ = [
@@ -110,6 +111,9 @@ CHUNK_DIGITS = 4
 #: Version of the grid file layout.
 GRID_FILE_VERSION = 1
 
+#: Schema of the grid file (``sidecrash/data/schemas/grid.schema.yaml``).
+GRID_SCHEMA = "grid"
+
 #: Largest number of values on one axis and of points in the whole grid [-]: a guard against
 #: a step typed in the wrong unit (each point is a simulation of about a second).
 MAX_GRID_POINTS = 100_000
@@ -131,10 +135,12 @@ def _range(name: str, spec: Mapping[str, float]) -> list[float]:
     return [round(lo + i * step, GRID_DECIMALS) for i in range(count)]
 
 
-def _base_scenario(value: Mapping[str, Any]) -> dict[str, Any]:
-    """The base scenario's data (the schema has refused the axes' keys and a disabled occupant)."""
+def _base_scenario(value: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The base scenario's data and its parameter set (the schema has refused the axes' keys and
+    a disabled occupant); a problem of either is named under ``study.base_scenario``."""
     try:
-        return Scenario.from_dict(value).to_dict()
+        base = Scenario.from_dict(value).to_dict()
+        return base, load_parameter_set(base["params"])
     except InputError as exc:
         raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
 
@@ -192,13 +198,9 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
         a range whose max is below its min, too many grid points, or bounds that keep no point.
     """
     check_section(config, "study")
-    base = _base_scenario(config["base_scenario"])
+    base, params = _base_scenario(config["base_scenario"])
     speeds = _range("study.striking_speed_kmh", config["striking_speed_kmh"])
     masses = _range("study.striking_mass_kg", config["striking_mass_kg"])
-    try:
-        params = load_parameter_set(base["params"])
-    except InputError as exc:
-        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
     default_struck = float(params["vehicles"]["struck"]["mass_kg"])
     struck = [default_struck if m is None else float(m) for m in config["struck_mass_kg"]]
     offsets, angles, frictions = ([float(v) for v in config[key]] for key in ("offset_m", "angle_deg", "road_friction"))
@@ -236,8 +238,7 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
         text = canonical_json(scenario.to_dict())
         texts.append(text)
         ids.append(_hash(text))
-    if len(set(ids)) != len(ids):  # pragma: no cover - 48-bit collision
-        raise InputError("study", "grid", "grid points with distinct scenario ids (hash collision)")
+    require_unique("study (scenario ids)", ids, "grid points with distinct scenario ids (no 48-bit hash collision)")
     grid[ID_COLUMN] = ids
     grid[CHUNK_COLUMN] = np.arange(len(grid)) // chunk_size
     grid[SCENARIO_COLUMN] = texts
@@ -270,13 +271,19 @@ def write_grid(grid: pd.DataFrame, path: str | Path) -> Path:
 
 
 def read_grid(path: str | Path) -> pd.DataFrame:
-    """Read a grid written by :func:`write_grid`."""
+    """Read a grid written by :func:`write_grid`.
+
+    Raises
+    ------
+    InputError
+        A file that is not readable JSON, or not of the schema :data:`GRID_SCHEMA` (its version,
+        its columns and rows).
+    """
     path = Path(path)
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, json.JSONDecodeError) as exc:
         raise InputError(str(path), None, f"a readable grid file written by sidecrash.study.grid.write_grid ({exc})") from None
-    if not isinstance(data, Mapping) or data.get("version") != GRID_FILE_VERSION or not {"scenarios", "columns"} <= set(data):
-        raise InputError(str(path), None, f"a grid file of version {GRID_FILE_VERSION}")
+    validate(data, GRID_SCHEMA, f"{path}:")
     return pd.DataFrame.from_records(data["scenarios"], columns=data["columns"])
 

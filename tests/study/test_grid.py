@@ -216,3 +216,14 @@ def test_check_section_names_the_key_in_the_house_wording(value, section, key, f
         studyconfig.check_section(value, section, key)
     assert (info.value.field, info.value.allowed) == (field, allowed)
     studyconfig.check_section(studyconfig.section_defaults(section), section)  # the defaults pass
+
+
+def test_grid_file_schema_states_the_layout_version(tmp_path):
+    from sidecrash.schema import load_schema
+
+    assert load_schema("grid")["properties"]["version"]["const"] == GRID_FILE_VERSION
+    path = tmp_path / "study.json"
+    path.write_text(json.dumps({"version": GRID_FILE_VERSION + 1, "columns": [], "scenarios": []}))
+    with pytest.raises(InputError) as info:
+        read_grid(path)
+    assert info.value.field == f"{path}: version" and "version 1" in info.value.allowed
