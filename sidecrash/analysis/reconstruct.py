@@ -30,6 +30,7 @@ from scipy.stats import chi2, norm
 
 from .. import columns
 from ..errors import InputError
+from ..schema import validate
 from .riskfit import curve_row
 from .tables import check_table
 
@@ -57,9 +58,21 @@ def _row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:
     return curve_row(_check_table(coefficients), region, level)
 
 
+#: Schema of the confidence level of an interval [-].
+CONFIDENCE_SCHEMA: dict[str, Any] = {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1,
+                                     "x-allowed": "a level between 0 and 1, e.g. 0.95"}
+
+
+def _check_inputs(confidence: float, name: str, values: np.ndarray, rules: list[dict[str, Any]]) -> None:
+    """Validate a call's inputs at once: the confidence level [-] and every item of ``values``
+    (energies [kJ] or risks [-], named ``name[k]``) against each item schema of ``rules`` in
+    turn (each with the ``x-allowed`` text of its message)."""
+    schema = {"properties": {"confidence": CONFIDENCE_SCHEMA, name: {"items": {"allOf": rules}}}}
+    validate({"confidence": confidence, name: values.tolist()}, schema, "")
+
+
 def _z(confidence: float) -> float:
-    if not 0.0 < confidence < 1.0:
-        raise InputError("confidence", confidence, "a level between 0 and 1, e.g. 0.95")
+    """Two-sided normal quantile of a (checked) confidence level [-]."""
     return float(norm.ppf(0.5 + confidence / 2))
 
 
@@ -68,16 +81,17 @@ def _eta_sd(row: pd.Series, e: np.ndarray) -> np.ndarray:
     return np.sqrt(np.maximum(var, 0.0))
 
 
-def _energies(E_SI_kJ: Any, row: pd.Series, extrapolate: bool = False) -> np.ndarray:
+def _energies(E_SI_kJ: Any, row: pd.Series, confidence: float, extrapolate: bool = False) -> np.ndarray:
+    """The energies [kJ] as an array, checked with the confidence level (finite; inside the
+    curve's fitted range unless ``extrapolate``)."""
     e = np.atleast_1d(np.asarray(E_SI_kJ, dtype=float))
-    if not np.all(np.isfinite(e)):
-        raise InputError("E_SI_kJ", E_SI_kJ, "finite energies [kJ]")
     lo, hi = float(row.E_SI_min_kJ), float(row.E_SI_max_kJ)
-    outside = e[(e < lo) | (e > hi)]
-    if outside.size and not extrapolate:
-        raise InputError("E_SI_kJ", float(outside[0]),
-                         f"an energy within the fitted range {lo:g}-{hi:g} kJ of {row.region} AIS{int(row.ais_level)} "
-                         "(the E_SI its scenarios span; ask explicitly with --extrapolate)")
+    rules: list[dict[str, Any]] = [{"type": "number", "x-allowed": "finite energies [kJ]"}]
+    if not extrapolate:
+        rules.append({"minimum": lo, "maximum": hi,
+                      "x-allowed": f"an energy within the fitted range {lo:g}-{hi:g} kJ of {row.region} "
+                                   f"AIS{int(row.ais_level)} (the E_SI its scenarios span; ask explicitly with --extrapolate)"})
+    _check_inputs(confidence, columns.E_SI_kJ, e, rules)
     return e
 
 
@@ -106,7 +120,7 @@ def risk_at_energy(coefficients: pd.DataFrame, E_SI_kJ: Any, confidence: float =
     z = _z(confidence)
     frames = []
     for _, row in _check_table(coefficients).sort_values(["region", "ais_level"]).iterrows():
-        e = _energies(E_SI_kJ, row, extrapolate)
+        e = _energies(E_SI_kJ, row, confidence, extrapolate)
         eta = row.a + row.b * e
         sd = _eta_sd(row, e)
         frames.append(pd.DataFrame({"region": row.region, "ais_level": int(row.ais_level), columns.E_SI_kJ: e,
@@ -130,14 +144,12 @@ def energy_from_risk(coefficients: pd.DataFrame, region: str, level: int, risk: 
     p = np.atleast_1d(np.asarray(risk, dtype=float))
     lo, hi = float(row.E_SI_min_kJ), float(row.E_SI_max_kJ)
     p_lo, p_hi = sorted((float(expit(row.a + row.b * lo)), float(expit(row.a + row.b * hi))))
-    bad = p[~((p > 0) & (p < 1))]
-    if bad.size:
-        raise InputError("risk", float(bad[0]), "a probability strictly between 0 and 1")
-    outside = p[(p < p_lo) | (p > p_hi)]
-    if outside.size:
-        raise InputError("risk", float(outside[0]),
-                         f"a risk the fitted {region} AIS{int(level)}+ curve reaches within its fitted range "
-                         f"{lo:g}-{hi:g} kJ, i.e. between {p_lo:.4g} and {p_hi:.4g}")
+    _check_inputs(confidence, "risk", p, [
+        {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1,
+         "x-allowed": "a probability strictly between 0 and 1"},
+        {"minimum": p_lo, "maximum": p_hi,
+         "x-allowed": f"a risk the fitted {region} AIS{int(level)}+ curve reaches within its fitted range "
+                      f"{lo:g}-{hi:g} kJ, i.e. between {p_lo:.4g} and {p_hi:.4g}"}])
     target = logit(p)
     e = (target - row.a) / row.b
     # Fieller: (a + b E - L)^2 - z^2 (va + E^2 vb + 2 E cab) = 0, a quadratic q2 E^2 + q1 E + q0.
