@@ -37,6 +37,7 @@ from scipy.special import expit
 from ..atomic import atomic_write_csv
 from ..columns import E_SI_kJ, STATUS_COLUMN, ok_rows
 from ..errors import InputError
+from ..schema import validate
 from ..studyconfig import check_section, section_defaults
 from .tables import check_table, read_csv_table
 
@@ -188,6 +189,19 @@ class LogitFit:
         return int(self.result.nobs)
 
 
+def _fit_data_schema(n: int) -> dict[str, Any]:
+    """Schema of the data of one logit fit (``{"E_SI_kJ": [...], "risk": [...]}``, ``n``
+    energies): at least :data:`MIN_FIT_POINTS` finite energies [kJ], as many finite risks in
+    [0, 1] [-]."""
+    return {"properties": {
+        "E_SI_kJ": {"type": "array", "minItems": MIN_FIT_POINTS,
+                    "x-allowed": f"a 1-d array of at least {MIN_FIT_POINTS} points in the fit interval",
+                    "items": {"type": "number", "x-allowed": "a finite energy [kJ]"}},
+        "risk": {"type": "array", "minItems": n, "maxItems": n, "x-allowed": f"a 1-d array of the shape of E_SI_kJ ({n},)",
+                 "items": {"type": "number", "minimum": 0, "maximum": 1, "x-allowed": "a finite risk in [0, 1]"}},
+    }}
+
+
 def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
     """Fit eq. 27 to per-scenario risks as a fractional-response binomial GLM.
 
@@ -225,14 +239,7 @@ def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
 
     energy = np.asarray(E_SI_kJ, dtype=float)
     y = np.asarray(risk, dtype=float)
-    if energy.shape != y.shape or energy.ndim != 1:
-        raise InputError("risk", f"shape {y.shape}", f"a 1-d array of the shape of E_SI_kJ {energy.shape}")
-    if energy.size < MIN_FIT_POINTS:
-        raise InputError("E_SI_kJ", f"{energy.size} points", f"at least {MIN_FIT_POINTS} points in the fit interval")
-    if not (np.all(np.isfinite(energy)) and np.all(np.isfinite(y))):
-        raise InputError("risk", "non-finite values", "finite energies and risks")
-    if np.any((y < 0) | (y > 1)):
-        raise InputError("risk", f"range {y.min():g}..{y.max():g}", "risks in [0, 1]")
+    validate({"E_SI_kJ": energy.tolist(), "risk": y.tolist()}, _fit_data_schema(energy.size), "")
     if np.ptp(energy) == 0:
         raise InputError("E_SI_kJ", float(energy[0]), "at least two distinct energies")
     check_section(cov_type, "fit", "cov_type")
