@@ -252,9 +252,9 @@ def paper_vs_model(simulations: pd.DataFrame, coefficients: pd.DataFrame, delta_
     statements = statements if statements is not None else load_statements()
     docs = str(statements.get("docs", "docs/calibration.md"))
     reasons = statements.get("validation_reasons", {})
-    rows = ok_rows(simulations)
-    if rows.empty:
-        raise InputError("simulations", "no successful scenario", "at least one row with status ok")
+    from .analysis.tables import check_table
+
+    rows = check_table(ok_rows(simulations), "a study table", (), "simulations", min_rows=1, row="row(s) with status ok")
     records = []
     if validation is None:
         records.append({"group": "Validation", "id": "validation", "statement": "validation targets of the parameter set",

@@ -126,11 +126,9 @@ def _fill_defaults(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
 def _load_schema(schema: str | Path | Mapping[str, Any] | None) -> Mapping[str, Any]:
     if isinstance(schema, Mapping):
         return schema
-    path = Path(schema) if schema is not None else SCHEMA_PATH
-    data = read_yaml_file(path, "config schema")
-    if not isinstance(data, Mapping):
-        raise InputError("config schema", str(path), "a JSON schema (a YAML mapping)")
-    return data
+    from .schema import load_schema
+
+    return load_schema(Path(schema) if schema is not None else SCHEMA_PATH)
 
 
 def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, Any] | None = None) -> dict[str, Any]:
@@ -230,16 +228,12 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
     _check_model("example.scenario", example_scenario(config["example"]["scenario"]))
 
     validation = config["validation"]
-    try:
-        _check_model("", Scenario.default(params=validation["params"]))
-    except InputError as exc:
-        field_name = "validation.params" + ("" if exc.field == "params" else f" ({exc.field})")
-        raise InputError(field_name, exc.value, exc.allowed) from None
-    try:
-        load_spec(validation["spec"])
-    except InputError as exc:
-        field_name = "validation.spec" + ("" if exc.field == "spec" else f" ({exc.field})")
-        raise InputError(field_name, exc.value, exc.allowed) from None
+    for key, check in (("params", lambda name: _check_model("", Scenario.default(params=name))), ("spec", load_spec)):
+        try:
+            check(validation[key])
+        except InputError as exc:
+            field_name = f"validation.{key}" + ("" if exc.field == key else f" ({exc.field})")
+            raise InputError(field_name, exc.value, exc.allowed) from None
 
     experiments = config["experiments"]
     entries = crashtest.check_experiments(experiments, cwd)  # also reads every metrics table

@@ -29,6 +29,7 @@ from ..errors import InputError
 from ..study.grid import STRUCK_MASS_COLUMN
 from ..studyconfig import check_section, section_defaults, section_schema
 from .riskfit import predict, read_coefficients, risk_column, study_rows
+from .tables import check_table
 
 __all__ = ["DEFAULT_DELTA_V", "MAX_FIT_DEGREE", "WdbFit", "fit_wdb", "check_config", "delta_v_table",
            "write_delta_v_table"]
@@ -101,9 +102,8 @@ def fit_wdb(simulations: pd.DataFrame, struck_mass_kg: float, degree: int = DEFA
     -------
     WdbFit
     """
-    rows = study_rows(simulations)
-    if len(rows) < degree + 1:
-        raise InputError("simulations", f"{len(rows)} successful scenarios", f"at least {degree + 1} for a degree-{degree} fit")
+    rows = check_table(study_rows(simulations), "a study table", (), "simulations", min_rows=degree + 1,
+                       row=f"successful scenario(s), for a degree-{degree} fit")
     masses = np.unique(rows[STRUCK_MASS_COLUMN].to_numpy(dtype=float))
     chosen = float(masses[np.argmin(np.abs(masses - struck_mass_kg))])
     rows = rows.loc[rows[STRUCK_MASS_COLUMN] == chosen]

@@ -423,7 +423,7 @@ def read_coefficients(path: str | Path) -> pd.DataFrame:
         A file that is not readable CSV, lacks a column of :data:`COEFFICIENT_COLUMNS` or has
         no row (:func:`sidecrash.analysis.tables.read_csv_table`).
     """
-    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, min_rows=1, row="fitted curve")
+    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, min_rows=1, row="fitted curve(s)")
 
 
 def curve_row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:

@@ -21,7 +21,7 @@ from ..schema import validate
 __all__ = ["table_schema", "table_document", "check_table", "read_csv_table"]
 
 
-def table_schema(what: str, columns: Sequence[str], min_rows: int = 0, row: str = "row") -> dict[str, Any]:
+def table_schema(what: str, columns: Sequence[str], min_rows: int = 0, row: str = "row(s)") -> dict[str, Any]:
     """The schema of a table with (at least) ``columns`` and ``min_rows`` rows.
 
     Parameters
@@ -33,7 +33,7 @@ def table_schema(what: str, columns: Sequence[str], min_rows: int = 0, row: str 
     min_rows : int
         Fewest rows [-].
     row : str
-        What a row is, for the message (``"fitted curve"``).
+        What the rows are, for the message (``"fitted curve(s)"``).
     """
     listing = ", ".join(columns)
     return {
@@ -43,7 +43,7 @@ def table_schema(what: str, columns: Sequence[str], min_rows: int = 0, row: str 
                                    "x-allowed": f"{what} with the columns {listing} (no column {column})"}
                                   for column in columns]},
             "rows": {"type": "integer", "minimum": min_rows,
-                     "x-allowed": f"{what} with at least {min_rows} {row}(s)"},
+                     "x-allowed": f"{what} with at least {min_rows} {row}"},
         },
     }
 
@@ -54,7 +54,7 @@ def table_document(frame: pd.DataFrame) -> dict[str, Any]:
 
 
 def check_table(frame: pd.DataFrame, what: str, columns: Sequence[str], where: str, min_rows: int = 0,
-                row: str = "row") -> pd.DataFrame:
+                row: str = "row(s)") -> pd.DataFrame:
     """``frame`` when it has ``columns`` and ``min_rows`` rows, else one InputError.
 
     Parameters
@@ -75,7 +75,7 @@ def check_table(frame: pd.DataFrame, what: str, columns: Sequence[str], where: s
 
 
 def read_csv_table(path: str | Path, what: str, columns: Sequence[str], field: str | None = None,
-                   min_rows: int = 0, row: str = "row") -> pd.DataFrame:
+                   min_rows: int = 0, row: str = "row(s)") -> pd.DataFrame:
     """Read a CSV result table and check it (:func:`check_table`).
 
     Parameters
