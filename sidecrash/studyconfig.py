@@ -23,7 +23,8 @@ from __future__ import annotations
 import copy
 import json
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -45,6 +46,7 @@ __all__ = [
     "section_schema",
     "section_defaults",
     "check_section",
+    "named_under",
     "ORDERED_KEYS",
     "NON_EMPTY_ONE_OF",
     "cross_key_schema",
@@ -166,17 +168,28 @@ def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, An
     return out
 
 
-def _prefixed(prefix: str, exc: InputError) -> InputError:
-    return InputError(f"{prefix}.{exc.field}" if prefix else exc.field, exc.value, exc.allowed)
+@contextmanager
+def named_under(prefix: str, sep: str = ".") -> Iterator[None]:
+    """Name an :class:`InputError` raised inside by where its document sits in the config: its
+    field becomes ``prefix + sep + field`` (``study.base_scenario.striking.mass_kg``); value and
+    allowed text unchanged. An empty ``prefix`` leaves it as it is.
+
+    The one place for the checks that hand a nested document (the base scenario, a grid point,
+    the example scenario, one fitted curve's data) to the library's own checks.
+    """
+    try:
+        yield
+    except InputError as exc:
+        if not prefix:
+            raise
+        raise InputError(f"{prefix}{sep}{exc.field}", exc.value, exc.allowed) from None
 
 
 def _check_model(prefix: str, scenario) -> None:
     from .simulation import build_model
 
-    try:
+    with named_under(prefix):
         build_model(scenario)
-    except InputError as exc:
-        raise _prefixed(prefix, exc) from None
 
 
 def _point_name(row: Mapping[str, Any]) -> str:
@@ -219,10 +232,8 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
     base = Scenario.from_dict(config["study"]["base_scenario"])
     _check_model("study.base_scenario", base)
     for row in grid.to_dict(orient="records"):
-        try:
+        with named_under(_point_name(row)):
             _check_model("", Scenario.from_dict(json.loads(row[SCENARIO_COLUMN])))
-        except InputError as exc:
-            raise _prefixed(_point_name(row), exc) from None
     riskfit.check_config(config["fit"])
     delta_v.check_config(config["delta_v"])
     _check_model("example.scenario", example_scenario(config["example"]["scenario"]))

@@ -38,7 +38,7 @@ from ..atomic import atomic_write_csv
 from ..columns import E_SI_kJ, STATUS_COLUMN, ok_rows
 from ..errors import InputError
 from ..schema import validate
-from ..studyconfig import check_section, section_defaults
+from ..studyconfig import check_section, named_under, section_defaults
 from .tables import check_table, read_csv_table
 
 __all__ = [
@@ -292,10 +292,8 @@ def fit_coefficients(simulations: pd.DataFrame, config: Mapping[str, Any]) -> pd
     records = []
     for region, level in cfg.targets:
         column = risk_column(region, level)
-        try:
+        with named_under(f"fit {column} over E_SI {cfg.e_min:g}-{cfg.e_max:g} kJ", ": "):
             result = fit_logit(energy[inside], rows[column].to_numpy(dtype=float)[inside], cfg.cov_type)
-        except InputError as exc:
-            raise InputError(f"fit {column} over E_SI {cfg.e_min:g}-{cfg.e_max:g} kJ: {exc.field}", exc.value, exc.allowed) from None
         records.append(_coefficient_record(region, level, result, cfg))
     return _coefficient_frame(records)
 

@@ -13,10 +13,9 @@ from typing import Any
 
 from ..atomic import atomic_write_json, atomic_write_parquet
 from ..columns import ID_COLUMN
-from ..errors import InputError
 from ..scenario import Scenario
 from ..simulation import SimulationResult, simulate as simulate_one
-from ..studyconfig import check_section
+from ..studyconfig import check_section, named_under
 from .grid import scenario_id
 from .runner import Simulate
 
@@ -33,10 +32,8 @@ def example_scenario(overrides: Mapping[str, Any] | None = None) -> Scenario:
     """
     if overrides is not None:
         check_section(overrides, "example", "scenario")
-    try:
+    with named_under("example.scenario"):
         return Scenario.from_dict(dict(overrides or {}))
-    except InputError as exc:
-        raise InputError(f"example.scenario.{exc.field}", exc.value, exc.allowed) from None
 
 
 def simulate_example(overrides: Mapping[str, Any] | None = None, simulate: Simulate = simulate_one) -> SimulationResult:

@@ -52,7 +52,7 @@ from ..errors import InputError
 from ..params import load_parameter_set
 from ..scenario import Scenario
 from ..schema import require_unique, validate
-from ..studyconfig import check_section, section_defaults
+from ..studyconfig import check_section, named_under, section_defaults
 
 __all__ = [
     "DEFAULT_STUDY",
@@ -138,11 +138,9 @@ def _range(name: str, spec: Mapping[str, float]) -> list[float]:
 def _base_scenario(value: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The base scenario's data and its parameter set (the schema has refused the axes' keys and
     a disabled occupant); a problem of either is named under ``study.base_scenario``."""
-    try:
+    with named_under("study.base_scenario"):
         base = Scenario.from_dict(value).to_dict()
         return base, load_parameter_set(base["params"])
-    except InputError as exc:
-        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
 
 
 # --------------------------------------------------------------------------------------------
@@ -231,10 +229,8 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
         data = copy.deepcopy(base)
         for column, (_, section, key) in AXES.items():
             data[section][key] = float(getattr(row, column))
-        try:
+        with named_under(f"study (grid point {dict(row._asdict())})", ": "):
             scenario = Scenario.from_dict(data)
-        except InputError as exc:
-            raise InputError(f"study (grid point {dict(row._asdict())}): {exc.field}", exc.value, exc.allowed) from None
         text = canonical_json(scenario.to_dict())
         texts.append(text)
         ids.append(_hash(text))
