@@ -412,8 +412,17 @@ def write_coefficients(frame: pd.DataFrame, path: str | Path) -> Path:
     return atomic_write_csv(path, frame[list(COEFFICIENT_COLUMNS)])
 
 
-def read_coefficients(path: str | Path) -> pd.DataFrame:
+def read_coefficients(path: str | Path, field: str | None = None, missing: str | None = None) -> pd.DataFrame:
     """Read a coefficient table written by :func:`write_coefficients`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    field : str, optional
+        The option that named the file (``--coefficients``), for the message.
+    missing : str, optional
+        What the message allows when the file does not exist (how to make it).
 
     Raises
     ------
@@ -421,7 +430,8 @@ def read_coefficients(path: str | Path) -> pd.DataFrame:
         A file that is not readable CSV, lacks a column of :data:`COEFFICIENT_COLUMNS` or has
         no row (:func:`sidecrash.analysis.tables.read_csv_table`).
     """
-    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, min_rows=1, row="fitted curve(s)")
+    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, field, min_rows=1, row="fitted curve(s)",
+                          missing=missing)
 
 
 def curve_row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:

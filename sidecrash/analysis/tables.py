@@ -75,7 +75,7 @@ def check_table(frame: pd.DataFrame, what: str, columns: Sequence[str], where: s
 
 
 def read_csv_table(path: str | Path, what: str, columns: Sequence[str], field: str | None = None,
-                   min_rows: int = 0, row: str = "row(s)") -> pd.DataFrame:
+                   min_rows: int = 0, row: str = "row(s)", missing: str | None = None) -> pd.DataFrame:
     """Read a CSV result table and check it (:func:`check_table`).
 
     Parameters
@@ -91,6 +91,9 @@ def read_csv_table(path: str | Path, what: str, columns: Sequence[str], field: s
         file as the value when it cannot be read. Default: the file names itself.
     min_rows, row : int, str
         Fewest rows [-] and what a row is (:func:`table_schema`).
+    missing : str, optional
+        What the message allows when the file does not exist (how to make it); default: the
+        unreadable-file text.
 
     Raises
     ------
@@ -100,6 +103,7 @@ def read_csv_table(path: str | Path, what: str, columns: Sequence[str], field: s
     try:
         frame = pd.read_csv(path)
     except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        absent = missing is not None and isinstance(exc, FileNotFoundError)
         raise InputError(field or str(path), str(path) if field else type(exc).__name__,
-                         f"{what}, readable as CSV ({type(exc).__name__})") from None
+                         missing if absent else f"{what}, readable as CSV ({type(exc).__name__})") from None
     return check_table(frame, what, columns, f"{field} {path}:" if field else f"{path}:", min_rows, row)

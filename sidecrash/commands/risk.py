@@ -4,8 +4,6 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..errors import InputError
-
 #: Where the default study (config/config.yaml, output.name ``study``) writes the fitted
 #: coefficients (the analogue of the paper's Table 4).
 DEFAULT_COEFFICIENTS = Path("results/study/risk_coefficients.csv")
@@ -41,10 +39,8 @@ def read_table(path: Path):
     """The coefficient table, or one InputError telling how to make it."""
     from ..analysis.riskfit import read_coefficients
 
-    if not path.exists():
-        raise InputError("--coefficients", str(path), "an existing coefficient table (run `make study` first, "
-                         "or give the file of a finished study)")
-    return read_coefficients(path)
+    return read_coefficients(path, "--coefficients", missing="an existing coefficient table (run `make study` first, "
+                             "or give the file of a finished study)")
 
 
 def register(subparsers) -> None:
