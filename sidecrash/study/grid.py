@@ -118,21 +118,48 @@ GRID_SCHEMA = "grid"
 #: a step typed in the wrong unit (each point is a simulation of about a second).
 MAX_GRID_POINTS = 100_000
 
+#: Keys of the ``{min, max, step}`` ranges of the grid (speed, mass) and of its lists of values.
+RANGE_KEYS = ("striking_speed_kmh", "striking_mass_kg")
+LIST_KEYS = ("struck_mass_kg", "offset_m", "angle_deg", "road_friction")
+
 
 # --------------------------------------------------------------------------------------------
 # Configuration: the schema checks each key; here only what it cannot (across keys, sizes)
 # --------------------------------------------------------------------------------------------
 
 
-def _range(name: str, spec: Mapping[str, float]) -> list[float]:
-    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping (ordered:
-    :func:`~sidecrash.studyconfig.check_section` has applied the section's cross-key rules)."""
+def _count(spec: Mapping[str, float]) -> int:
+    """Number of values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping
+    (ordered: :func:`~sidecrash.studyconfig.check_section` has applied the section's cross-key
+    rules) [-]."""
     lo, hi, step = float(spec["min"]), float(spec["max"]), float(spec["step"])
-    count = int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
-    if count > MAX_GRID_POINTS:
-        raise InputError(f"{name}.step", spec["step"],
-                         f"a step giving at most {MAX_GRID_POINTS} values from {lo:g} to {hi:g} (this gives {count})")
-    return [round(lo + i * step, GRID_DECIMALS) for i in range(count)]
+    return int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
+
+
+def _range(spec: Mapping[str, float]) -> list[float]:
+    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
+    lo, step = float(spec["min"]), float(spec["step"])
+    return [round(lo + i * step, GRID_DECIMALS) for i in range(_count(spec))]
+
+
+def _check_size(config: Mapping[str, Any]) -> None:
+    """The one size rule of the grid: at most :data:`MAX_GRID_POINTS` points before the energy
+    filter. A range that alone gives more values is named by its step (the likely typo: a step
+    in the wrong unit), otherwise the whole grid."""
+    counts = {key: _count(config[key]) for key in RANGE_KEYS}
+    total = math.prod(counts.values()) * math.prod(len(config[key]) for key in LIST_KEYS)
+    if total <= MAX_GRID_POINTS:
+        return
+    key = max(counts, key=counts.__getitem__)
+    spec = config[key]
+    if counts[key] > MAX_GRID_POINTS:
+        field, value = f"study.{key}.step", spec["step"]
+        allowed = (f"a step giving at most {MAX_GRID_POINTS} values from {float(spec['min']):g} to "
+                   f"{float(spec['max']):g} (this gives {counts[key]})")
+    else:
+        field, value = "study", f"{total} grid points before the energy filter"
+        allowed = f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)"
+    raise InputError(field, value, allowed)
 
 
 def _base_scenario(value: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -197,15 +224,11 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
     """
     check_section(config, "study")
     base, params = _base_scenario(config["base_scenario"])
-    speeds = _range("study.striking_speed_kmh", config["striking_speed_kmh"])
-    masses = _range("study.striking_mass_kg", config["striking_mass_kg"])
+    _check_size(config)
+    speeds, masses = (_range(config[key]) for key in RANGE_KEYS)
     default_struck = float(params["vehicles"]["struck"]["mass_kg"])
     struck = [default_struck if m is None else float(m) for m in config["struck_mass_kg"]]
     offsets, angles, frictions = ([float(v) for v in config[key]] for key in ("offset_m", "angle_deg", "road_friction"))
-    total = len(speeds) * len(masses) * len(struck) * len(offsets) * len(angles) * len(frictions)
-    if total > MAX_GRID_POINTS:
-        raise InputError("study", f"{total} grid points before the energy filter",
-                         f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)")
     bounds = config["impact_energy_kJ"]
     e_min, e_max = float(bounds["min"]), float(bounds["max"])
     chunk_size = config["chunk_size"]
