@@ -227,3 +227,18 @@ def test_grid_file_schema_states_the_layout_version(tmp_path):
     with pytest.raises(InputError) as info:
         read_grid(path)
     assert info.value.field == f"{path}: version" and "version 1" in info.value.allowed
+
+
+def test_cross_key_rules_are_one_schema_per_section():
+    schema = studyconfig.cross_key_schema(riskfit.DEFAULT_FIT, "fit")
+    assert schema["properties"]["E_SI_max_kJ"]["exclusiveMinimum"] == riskfit.DEFAULT_FIT["E_SI_min_kJ"]
+    with pytest.raises(InputError) as info:
+        studyconfig.check_section(dict(riskfit.DEFAULT_FIT, head_ais_levels=[], torso_ais_levels=[]), "fit")
+    assert info.value.field == "fit" and "at least one AIS level" in info.value.allowed
+
+
+def test_named_under_prefixes_the_field_of_a_nested_error():
+    with pytest.raises(InputError) as info:
+        with studyconfig.named_under("study.base_scenario"):
+            raise InputError("striking.mass_kg", -3, "a number > 0")
+    assert (info.value.field, info.value.value) == ("study.base_scenario.striking.mass_kg", -3)
