@@ -23,7 +23,8 @@ from __future__ import annotations
 import copy
 import json
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -45,6 +46,10 @@ __all__ = [
     "section_schema",
     "section_defaults",
     "check_section",
+    "named_under",
+    "ORDERED_KEYS",
+    "NON_EMPTY_ONE_OF",
+    "cross_key_schema",
 ]
 
 #: The workflow's config schema (in a source checkout of sidecrash).
@@ -123,11 +128,9 @@ def _fill_defaults(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
 def _load_schema(schema: str | Path | Mapping[str, Any] | None) -> Mapping[str, Any]:
     if isinstance(schema, Mapping):
         return schema
-    path = Path(schema) if schema is not None else SCHEMA_PATH
-    data = read_yaml_file(path, "config schema")
-    if not isinstance(data, Mapping):
-        raise InputError("config schema", str(path), "a JSON schema (a YAML mapping)")
-    return data
+    from .schema import load_schema
+
+    return load_schema(Path(schema) if schema is not None else SCHEMA_PATH)
 
 
 def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, Any] | None = None) -> dict[str, Any]:
@@ -165,17 +168,28 @@ def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, An
     return out
 
 
-def _prefixed(prefix: str, exc: InputError) -> InputError:
-    return InputError(f"{prefix}.{exc.field}" if prefix else exc.field, exc.value, exc.allowed)
+@contextmanager
+def named_under(prefix: str, sep: str = ".") -> Iterator[None]:
+    """Name an :class:`InputError` raised inside by where its document sits in the config: its
+    field becomes ``prefix + sep + field`` (``study.base_scenario.striking.mass_kg``); value and
+    allowed text unchanged. An empty ``prefix`` leaves it as it is.
+
+    The one place for the checks that hand a nested document (the base scenario, a grid point,
+    the example scenario, one fitted curve's data) to the library's own checks.
+    """
+    try:
+        yield
+    except InputError as exc:
+        if not prefix:
+            raise
+        raise InputError(f"{prefix}{sep}{exc.field}", exc.value, exc.allowed) from None
 
 
 def _check_model(prefix: str, scenario) -> None:
     from .simulation import build_model
 
-    try:
+    with named_under(prefix):
         build_model(scenario)
-    except InputError as exc:
-        raise _prefixed(prefix, exc) from None
 
 
 def _point_name(row: Mapping[str, Any]) -> str:
@@ -218,25 +232,19 @@ def check_config(config: Mapping[str, Any], cwd: str | Path | None = None) -> Ch
     base = Scenario.from_dict(config["study"]["base_scenario"])
     _check_model("study.base_scenario", base)
     for row in grid.to_dict(orient="records"):
-        try:
+        with named_under(_point_name(row)):
             _check_model("", Scenario.from_dict(json.loads(row[SCENARIO_COLUMN])))
-        except InputError as exc:
-            raise _prefixed(_point_name(row), exc) from None
     riskfit.check_config(config["fit"])
     delta_v.check_config(config["delta_v"])
     _check_model("example.scenario", example_scenario(config["example"]["scenario"]))
 
     validation = config["validation"]
-    try:
-        _check_model("", Scenario.default(params=validation["params"]))
-    except InputError as exc:
-        field_name = "validation.params" + ("" if exc.field == "params" else f" ({exc.field})")
-        raise InputError(field_name, exc.value, exc.allowed) from None
-    try:
-        load_spec(validation["spec"])
-    except InputError as exc:
-        field_name = "validation.spec" + ("" if exc.field == "spec" else f" ({exc.field})")
-        raise InputError(field_name, exc.value, exc.allowed) from None
+    for key, check in (("params", lambda name: _check_model("", Scenario.default(params=name))), ("spec", load_spec)):
+        try:
+            check(validation[key])
+        except InputError as exc:
+            field_name = f"validation.{key}" + ("" if exc.field == key else f" ({exc.field})")
+            raise InputError(field_name, exc.value, exc.allowed) from None
 
     experiments = config["experiments"]
     entries = crashtest.check_experiments(experiments, cwd)  # also reads every metrics table
@@ -384,6 +392,49 @@ def check_section(value: Any, section: str, key: str | None = None) -> None:
             allowed = f"a list of values, each {exc.allowed}"
         field_name = where + "".join(f"[{p}]" if p.isdigit() else f".{p}" for p in parts)
         raise InputError(field_name, bad, allowed) from None
+    if key is None and section in ORDERED_KEYS:
+        validate(value, cross_key_schema(value, section), section)
+
+
+#: Rules across the keys of a config section that its static schema cannot state: per section,
+#: (lower key, upper key, strict) of values that must be ordered (``upper >= lower``, or ``>``
+#: when strict); keys of nested mappings as tuples (``("impact_energy_kJ", "max")``).
+ORDERED_KEYS: dict[str, tuple[tuple[tuple[str, ...], tuple[str, ...], bool], ...]] = {
+    "study": (
+        (("striking_speed_kmh", "min"), ("striking_speed_kmh", "max"), False),
+        (("striking_mass_kg", "min"), ("striking_mass_kg", "max"), False),
+        (("impact_energy_kJ", "min"), ("impact_energy_kJ", "max"), False),
+    ),
+    "fit": ((("E_SI_min_kJ",), ("E_SI_max_kJ",), True),),
+}
+
+#: Per section, lists of which at least one must be non-empty, and what the message says.
+NON_EMPTY_ONE_OF: dict[str, tuple[tuple[str, ...], str]] = {
+    "fit": (("head_ais_levels", "torso_ais_levels"), "at least one AIS level in head_ais_levels or torso_ais_levels"),
+}
+
+
+def cross_key_schema(config: Mapping[str, Any], section: str) -> dict[str, Any]:
+    """The schema of the rules across the keys of one (schema-valid) config section: each
+    ordered pair of :data:`ORDERED_KEYS` as a bound on the upper key taken from the lower one's
+    value [same unit], the lists of :data:`NON_EMPTY_ONE_OF` as a ``not`` of all of them empty.
+
+    Validated by :func:`check_section` after the section's own schema, so a violation is named
+    as ``section.key``: ``fit.E_SI_max_kJ: got 10; allowed: a number > fit.E_SI_min_kJ = 30``.
+    """
+    schema: dict[str, Any] = {}
+    for lower, upper, strict in ORDERED_KEYS.get(section, ()):
+        bound = float(_value_at(config, lower))
+        node = schema
+        for part in upper:
+            node = node.setdefault("properties", {}).setdefault(part, {})
+        node["exclusiveMinimum" if strict else "minimum"] = bound
+        node["x-allowed"] = f"a number {'>' if strict else '>='} {section}.{'.'.join(lower)} = {bound:g}"
+    if section in NON_EMPTY_ONE_OF:
+        keys, allowed = NON_EMPTY_ONE_OF[section]
+        schema["not"] = {"properties": {key: {"maxItems": 0} for key in keys}, "required": list(keys)}
+        schema["x-allowed"] = allowed
+    return schema
 
 
 def load_study_config(paths: Sequence[str | Path], overrides: Mapping[str, Any] | None = None,

@@ -37,7 +37,9 @@ from scipy.special import expit
 from ..atomic import atomic_write_csv
 from ..columns import E_SI_kJ, STATUS_COLUMN, ok_rows
 from ..errors import InputError
-from ..studyconfig import check_section, section_defaults
+from ..schema import validate
+from ..studyconfig import check_section, named_under, section_defaults
+from .tables import check_table, read_csv_table
 
 __all__ = [
     "DEFAULT_FIT",
@@ -114,14 +116,11 @@ class _FitConfig:
 
 
 def _fit_config(config: Mapping[str, Any]) -> _FitConfig:
-    """The ``fit`` section checked by the schema, then across its keys."""
+    """The ``fit`` section checked by the schema, then across its keys (E_SI_max_kJ > E_SI_min_kJ,
+    at least one AIS level: :data:`sidecrash.studyconfig.ORDERED_KEYS`, ``NON_EMPTY_ONE_OF``)."""
     check_section(config, "fit")
     e_min, e_max = float(config["E_SI_min_kJ"]), float(config["E_SI_max_kJ"])
-    if not e_max > e_min:
-        raise InputError("fit.E_SI_max_kJ", config["E_SI_max_kJ"], f"a number > fit.E_SI_min_kJ = {e_min:g}")
     targets = tuple((region, int(level)) for region in REGIONS for level in sorted(set(config[f"{region}_ais_levels"])))
-    if not targets:
-        raise InputError("fit", dict(config), "at least one AIS level in head_ais_levels or torso_ais_levels")
     return _FitConfig(e_min, e_max, config["cov_type"], float(config["confidence_level"]), targets)
 
 
@@ -190,6 +189,19 @@ class LogitFit:
         return int(self.result.nobs)
 
 
+def _fit_data_schema(n: int) -> dict[str, Any]:
+    """Schema of the data of one logit fit (``{"E_SI_kJ": [...], "risk": [...]}``, ``n``
+    energies): at least :data:`MIN_FIT_POINTS` finite energies [kJ], as many finite risks in
+    [0, 1] [-]."""
+    return {"properties": {
+        "E_SI_kJ": {"type": "array", "minItems": MIN_FIT_POINTS,
+                    "x-allowed": f"a 1-d array of at least {MIN_FIT_POINTS} points in the fit interval",
+                    "items": {"type": "number", "x-allowed": "a finite energy [kJ]"}},
+        "risk": {"type": "array", "minItems": n, "maxItems": n, "x-allowed": f"a 1-d array of the shape of E_SI_kJ ({n},)",
+                 "items": {"type": "number", "minimum": 0, "maximum": 1, "x-allowed": "a finite risk in [0, 1]"}},
+    }}
+
+
 def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
     """Fit eq. 27 to per-scenario risks as a fractional-response binomial GLM.
 
@@ -227,14 +239,7 @@ def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
 
     energy = np.asarray(E_SI_kJ, dtype=float)
     y = np.asarray(risk, dtype=float)
-    if energy.shape != y.shape or energy.ndim != 1:
-        raise InputError("risk", f"shape {y.shape}", f"a 1-d array of the shape of E_SI_kJ {energy.shape}")
-    if energy.size < MIN_FIT_POINTS:
-        raise InputError("E_SI_kJ", f"{energy.size} points", f"at least {MIN_FIT_POINTS} points in the fit interval")
-    if not (np.all(np.isfinite(energy)) and np.all(np.isfinite(y))):
-        raise InputError("risk", "non-finite values", "finite energies and risks")
-    if np.any((y < 0) | (y > 1)):
-        raise InputError("risk", f"range {y.min():g}..{y.max():g}", "risks in [0, 1]")
+    validate({"E_SI_kJ": energy.tolist(), "risk": y.tolist()}, _fit_data_schema(energy.size), "")
     if np.ptp(energy) == 0:
         raise InputError("E_SI_kJ", float(energy[0]), "at least two distinct energies")
     check_section(cov_type, "fit", "cov_type")
@@ -256,9 +261,7 @@ def fit_logit(E_SI_kJ: Any, risk: Any, cov_type: str = "HC0") -> LogitFit:
 
 def study_rows(simulations: pd.DataFrame) -> pd.DataFrame:
     """The successful rows of a study (or experiments) table, which must have a status column."""
-    if STATUS_COLUMN not in simulations.columns:
-        raise InputError("simulations", list(simulations.columns)[:8], f"a table with a {STATUS_COLUMN} column")
-    return ok_rows(simulations)
+    return ok_rows(check_table(simulations, "a study table", (STATUS_COLUMN,), "simulations"))
 
 
 def fit_coefficients(simulations: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataFrame:
@@ -283,17 +286,14 @@ def fit_coefficients(simulations: pd.DataFrame, config: Mapping[str, Any]) -> pd
     """
     cfg = _fit_config(config)
     rows = study_rows(simulations)
+    check_table(rows, "a study table", [risk_column(region, level) for region, level in cfg.targets], "simulations")
     energy = rows[E_SI_kJ].to_numpy(dtype=float)
     inside = (energy >= cfg.e_min) & (energy <= cfg.e_max)
     records = []
     for region, level in cfg.targets:
         column = risk_column(region, level)
-        if column not in rows.columns:
-            raise InputError("simulations", column, "a table with the risk column " + column)
-        try:
+        with named_under(f"fit {column} over E_SI {cfg.e_min:g}-{cfg.e_max:g} kJ", ": "):
             result = fit_logit(energy[inside], rows[column].to_numpy(dtype=float)[inside], cfg.cov_type)
-        except InputError as exc:
-            raise InputError(f"fit {column} over E_SI {cfg.e_min:g}-{cfg.e_max:g} kJ: {exc.field}", exc.value, exc.allowed) from None
         records.append(_coefficient_record(region, level, result, cfg))
     return _coefficient_frame(records)
 
@@ -412,18 +412,26 @@ def write_coefficients(frame: pd.DataFrame, path: str | Path) -> Path:
     return atomic_write_csv(path, frame[list(COEFFICIENT_COLUMNS)])
 
 
-def read_coefficients(path: str | Path) -> pd.DataFrame:
-    """Read a coefficient table written by :func:`write_coefficients`."""
-    try:
-        frame = pd.read_csv(path)
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        raise InputError(str(path), type(exc).__name__, "a readable coefficient table (CSV)") from None
-    missing = [c for c in COEFFICIENT_COLUMNS if c not in frame.columns]
-    if missing:
-        raise InputError(str(path), missing, "a coefficient table with the columns " + ", ".join(COEFFICIENT_COLUMNS))
-    if frame.empty:
-        raise InputError(str(path), "no rows", "a coefficient table with at least one fitted curve")
-    return frame
+def read_coefficients(path: str | Path, field: str | None = None, missing: str | None = None) -> pd.DataFrame:
+    """Read a coefficient table written by :func:`write_coefficients`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    field : str, optional
+        The option that named the file (``--coefficients``), for the message.
+    missing : str, optional
+        What the message allows when the file does not exist (how to make it).
+
+    Raises
+    ------
+    InputError
+        A file that is not readable CSV, lacks a column of :data:`COEFFICIENT_COLUMNS` or has
+        no row (:func:`sidecrash.analysis.tables.read_csv_table`).
+    """
+    return read_csv_table(path, "a coefficient table", COEFFICIENT_COLUMNS, field, min_rows=1, row="fitted curve(s)",
+                          missing=missing)
 
 
 def curve_row(coefficients: pd.DataFrame, region: str, level: int) -> pd.Series:

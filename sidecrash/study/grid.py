@@ -51,7 +51,8 @@ from ..energy import translational_energy_kJ
 from ..errors import InputError
 from ..params import load_parameter_set
 from ..scenario import Scenario
-from ..studyconfig import check_section, section_defaults
+from ..schema import require_unique, validate
+from ..studyconfig import check_section, named_under, section_defaults
 
 __all__ = [
     "DEFAULT_STUDY",
@@ -110,9 +111,16 @@ CHUNK_DIGITS = 4
 #: Version of the grid file layout.
 GRID_FILE_VERSION = 1
 
+#: Schema of the grid file (``sidecrash/data/schemas/grid.schema.yaml``).
+GRID_SCHEMA = "grid"
+
 #: Largest number of values on one axis and of points in the whole grid [-]: a guard against
 #: a step typed in the wrong unit (each point is a simulation of about a second).
 MAX_GRID_POINTS = 100_000
+
+#: Keys of the ``{min, max, step}`` ranges of the grid (speed, mass) and of its lists of values.
+RANGE_KEYS = ("striking_speed_kmh", "striking_mass_kg")
+LIST_KEYS = ("struck_mass_kg", "offset_m", "angle_deg", "road_friction")
 
 
 # --------------------------------------------------------------------------------------------
@@ -120,24 +128,46 @@ MAX_GRID_POINTS = 100_000
 # --------------------------------------------------------------------------------------------
 
 
-def _range(name: str, spec: Mapping[str, float]) -> list[float]:
-    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
+def _count(spec: Mapping[str, float]) -> int:
+    """Number of values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping
+    (ordered: :func:`~sidecrash.studyconfig.check_section` has applied the section's cross-key
+    rules) [-]."""
     lo, hi, step = float(spec["min"]), float(spec["max"]), float(spec["step"])
-    if hi < lo:
-        raise InputError(f"{name}.max", spec["max"], f"a number >= {name}.min = {lo:g}")
-    count = int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
-    if count > MAX_GRID_POINTS:
-        raise InputError(f"{name}.step", spec["step"],
-                         f"a step giving at most {MAX_GRID_POINTS} values from {lo:g} to {hi:g} (this gives {count})")
-    return [round(lo + i * step, GRID_DECIMALS) for i in range(count)]
+    return int(math.floor((hi - lo) / step + STEP_SLACK)) + 1
 
 
-def _base_scenario(value: Mapping[str, Any]) -> dict[str, Any]:
-    """The base scenario's data (the schema has refused the axes' keys and a disabled occupant)."""
-    try:
-        return Scenario.from_dict(value).to_dict()
-    except InputError as exc:
-        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
+def _range(spec: Mapping[str, float]) -> list[float]:
+    """Values ``min, min + step, ...`` up to ``max`` of a ``{min, max, step}`` mapping."""
+    lo, step = float(spec["min"]), float(spec["step"])
+    return [round(lo + i * step, GRID_DECIMALS) for i in range(_count(spec))]
+
+
+def _check_size(config: Mapping[str, Any]) -> None:
+    """The one size rule of the grid: at most :data:`MAX_GRID_POINTS` points before the energy
+    filter. A range that alone gives more values is named by its step (the likely typo: a step
+    in the wrong unit), otherwise the whole grid."""
+    counts = {key: _count(config[key]) for key in RANGE_KEYS}
+    total = math.prod(counts.values()) * math.prod(len(config[key]) for key in LIST_KEYS)
+    if total <= MAX_GRID_POINTS:
+        return
+    key = max(counts, key=counts.__getitem__)
+    spec = config[key]
+    if counts[key] > MAX_GRID_POINTS:
+        field, value = f"study.{key}.step", spec["step"]
+        allowed = (f"a step giving at most {MAX_GRID_POINTS} values from {float(spec['min']):g} to "
+                   f"{float(spec['max']):g} (this gives {counts[key]})")
+    else:
+        field, value = "study", f"{total} grid points before the energy filter"
+        allowed = f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)"
+    raise InputError(field, value, allowed)
+
+
+def _base_scenario(value: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The base scenario's data and its parameter set (the schema has refused the axes' keys and
+    a disabled occupant); a problem of either is named under ``study.base_scenario``."""
+    with named_under("study.base_scenario"):
+        base = Scenario.from_dict(value).to_dict()
+        return base, load_parameter_set(base["params"])
 
 
 # --------------------------------------------------------------------------------------------
@@ -193,24 +223,14 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
         a range whose max is below its min, too many grid points, or bounds that keep no point.
     """
     check_section(config, "study")
-    base = _base_scenario(config["base_scenario"])
-    speeds = _range("study.striking_speed_kmh", config["striking_speed_kmh"])
-    masses = _range("study.striking_mass_kg", config["striking_mass_kg"])
-    try:
-        params = load_parameter_set(base["params"])
-    except InputError as exc:
-        raise InputError(f"study.base_scenario.{exc.field}", exc.value, exc.allowed) from None
+    base, params = _base_scenario(config["base_scenario"])
+    _check_size(config)
+    speeds, masses = (_range(config[key]) for key in RANGE_KEYS)
     default_struck = float(params["vehicles"]["struck"]["mass_kg"])
     struck = [default_struck if m is None else float(m) for m in config["struck_mass_kg"]]
     offsets, angles, frictions = ([float(v) for v in config[key]] for key in ("offset_m", "angle_deg", "road_friction"))
-    total = len(speeds) * len(masses) * len(struck) * len(offsets) * len(angles) * len(frictions)
-    if total > MAX_GRID_POINTS:
-        raise InputError("study", f"{total} grid points before the energy filter",
-                         f"at most {MAX_GRID_POINTS} (use larger steps or shorter lists)")
     bounds = config["impact_energy_kJ"]
     e_min, e_max = float(bounds["min"]), float(bounds["max"])
-    if e_max < e_min:
-        raise InputError("study.impact_energy_kJ.max", bounds["max"], f"a number >= study.impact_energy_kJ.min = {e_min:g}")
     chunk_size = config["chunk_size"]
 
     axis_values = {
@@ -232,15 +252,12 @@ def build_grid(config: Mapping[str, Any]) -> pd.DataFrame:
         data = copy.deepcopy(base)
         for column, (_, section, key) in AXES.items():
             data[section][key] = float(getattr(row, column))
-        try:
+        with named_under(f"study (grid point {dict(row._asdict())})", ": "):
             scenario = Scenario.from_dict(data)
-        except InputError as exc:
-            raise InputError(f"study (grid point {dict(row._asdict())}): {exc.field}", exc.value, exc.allowed) from None
         text = canonical_json(scenario.to_dict())
         texts.append(text)
         ids.append(_hash(text))
-    if len(set(ids)) != len(ids):  # pragma: no cover - 48-bit collision
-        raise InputError("study", "grid", "grid points with distinct scenario ids (hash collision)")
+    require_unique("study (scenario ids)", ids, "grid points with distinct scenario ids (no 48-bit hash collision)")
     grid[ID_COLUMN] = ids
     grid[CHUNK_COLUMN] = np.arange(len(grid)) // chunk_size
     grid[SCENARIO_COLUMN] = texts
@@ -273,13 +290,19 @@ def write_grid(grid: pd.DataFrame, path: str | Path) -> Path:
 
 
 def read_grid(path: str | Path) -> pd.DataFrame:
-    """Read a grid written by :func:`write_grid`."""
+    """Read a grid written by :func:`write_grid`.
+
+    Raises
+    ------
+    InputError
+        A file that is not readable JSON, or not of the schema :data:`GRID_SCHEMA` (its version,
+        its columns and rows).
+    """
     path = Path(path)
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, json.JSONDecodeError) as exc:
         raise InputError(str(path), None, f"a readable grid file written by sidecrash.study.grid.write_grid ({exc})") from None
-    if not isinstance(data, Mapping) or data.get("version") != GRID_FILE_VERSION or not {"scenarios", "columns"} <= set(data):
-        raise InputError(str(path), None, f"a grid file of version {GRID_FILE_VERSION}")
+    validate(data, GRID_SCHEMA, f"{path}:")
     return pd.DataFrame.from_records(data["scenarios"], columns=data["columns"])
 

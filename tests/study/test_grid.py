@@ -217,3 +217,29 @@ def test_check_section_names_the_key_in_the_house_wording(value, section, key, f
         studyconfig.check_section(value, section, key)
     assert (info.value.field, info.value.allowed) == (field, allowed)
     studyconfig.check_section(studyconfig.section_defaults(section), section)  # the defaults pass
+
+
+def test_grid_file_schema_states_the_layout_version(tmp_path):
+    from sidecrash.schema import load_schema
+
+    assert load_schema("grid")["properties"]["version"]["const"] == GRID_FILE_VERSION
+    path = tmp_path / "study.json"
+    path.write_text(json.dumps({"version": GRID_FILE_VERSION + 1, "columns": [], "scenarios": []}))
+    with pytest.raises(InputError) as info:
+        read_grid(path)
+    assert info.value.field == f"{path}: version" and "version 1" in info.value.allowed
+
+
+def test_cross_key_rules_are_one_schema_per_section():
+    schema = studyconfig.cross_key_schema(riskfit.DEFAULT_FIT, "fit")
+    assert schema["properties"]["E_SI_max_kJ"]["exclusiveMinimum"] == riskfit.DEFAULT_FIT["E_SI_min_kJ"]
+    with pytest.raises(InputError) as info:
+        studyconfig.check_section(dict(riskfit.DEFAULT_FIT, head_ais_levels=[], torso_ais_levels=[]), "fit")
+    assert info.value.field == "fit" and "at least one AIS level" in info.value.allowed
+
+
+def test_named_under_prefixes_the_field_of_a_nested_error():
+    with pytest.raises(InputError) as info:
+        with studyconfig.named_under("study.base_scenario"):
+            raise InputError("striking.mass_kg", -3, "a number > 0")
+    assert (info.value.field, info.value.value) == ("study.base_scenario.striking.mass_kg", -3)
