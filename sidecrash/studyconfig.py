@@ -279,10 +279,8 @@ def _check_side_tests(side_tests: Mapping[str, Any], cwd: str | Path | None) -> 
         path = Path(test["scenario"])
         if not path.is_absolute() and cwd is not None:
             path = Path(cwd) / path
-        try:
+        with named_under(name):
             scenario = Scenario.from_yaml(path)
-        except InputError as exc:
-            raise _prefixed(name, exc) from None
         _check_model(name, scenario)
 
 
@@ -291,12 +289,10 @@ def _check_uncertainty(config: Mapping[str, Any]) -> None:
     from . import uncertainty
     from .params import load_parameter_set
 
-    try:
+    with named_under("uncertainty"):
         inputs = uncertainty.load_inputs(config["inputs"])
         scenario = uncertainty.apply_sample(load_parameter_set(inputs.params), dict(config["sensitivity"]["condition"]),
                                             inputs, uncertainty.central_values(inputs))
-    except InputError as exc:
-        raise _prefixed("uncertainty", exc) from None
     _check_model("uncertainty", scenario)
 
 
