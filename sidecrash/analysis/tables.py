@@ -43,7 +43,7 @@ def table_schema(what: str, columns: Sequence[str], min_rows: int = 0, row: str 
                                    "x-allowed": f"{what} with the columns {listing} (no column {column})"}
                                   for column in columns]},
             "rows": {"type": "integer", "minimum": min_rows,
-                     "x-allowed": f"{what} with at least {min_rows} {row}"},
+                     "x-allowed": f"{what} with at least {min_rows} {row}" + (" (this one has no rows)" if min_rows == 1 else "")},
         },
     }
 
