@@ -11,8 +11,8 @@ The paper (Prochowski et al. 2022, docs/references.md) rates the occupant of the
 
 The risk curves are data, not code: they live in ``sidecrash/data/risk_curves.yaml`` (schema
 ``sidecrash/data/schemas/risk_curves.schema.yaml``), read and catalogued by
-:mod:`sidecrash.injurycurves` (whose names are re-exported here); a user can add another file
-with the same schema (:func:`load_curves`, :func:`combine_curves`, the ``curves=`` argument of
+:mod:`sidecrash.injurycurves`; a user can add another file
+with the same schema (:func:`sidecrash.injurycurves.load_curves`, :func:`~sidecrash.injurycurves.combine_curves`, the ``curves=`` argument of
 :func:`risk`, or ``sidecrash injury --curves FILE``).
 
 Sources
@@ -41,21 +41,7 @@ import numpy as np
 from scipy.special import expit, ndtr
 
 from .errors import InputError
-from .injurycurves import (
-    AIS_MAX,
-    AIS_MIN,
-    BODY_REGIONS,
-    FORM_PARAMETERS,
-    SCHEMA_VERSION,
-    STATUSES,
-    CurveSet,
-    RiskCurve,
-    builtin_curves,
-    combine_curves,
-    curves,
-    load_curves,
-    resolve_curves,
-)
+from .injurycurves import FORM_PARAMETERS, CurveSet, RiskCurve, builtin_curves, resolve_curves
 from . import schema
 from .schema import finite_number
 from .signals import time_series
@@ -63,25 +49,11 @@ from .signals import time_series
 __all__ = [
     "HIC36_WINDOW_S",
     "HIC15_WINDOW_S",
-    "FORM_PARAMETERS",
     "HICResult",
-    "RiskCurve",
-    "CurveSet",
     "hic",
-    "load_curves",
-    "builtin_curves",
-    "combine_curves",
-    "curves",
     "risk",
     "joint_risk",
     "es2re_risks",
-    # re-exported from sidecrash.injurycurves
-    "BODY_REGIONS",
-    "STATUSES",
-    "AIS_MIN",
-    "AIS_MAX",
-    "SCHEMA_VERSION",
-    "resolve_curves",
 ]
 
 # --------------------------------------------------------------------------------------------

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from sidecrash import cli, injury
+from sidecrash import cli, injury, injurycurves
 from sidecrash.errors import InputError
 from test_injurycurves import USER_FILE, write_entry
 
@@ -392,7 +392,7 @@ def test_risk_curves_monotone_and_ordered_by_level():
 
 
 def test_default_es2re_mapping_is_the_five_kuppa_curves():
-    assert dict(injury.builtin_curves().es2re_mapping) == {
+    assert dict(injurycurves.builtin_curves().es2re_mapping) == {
         "P_head_AIS2": "es2re_head_AIS2",
         "P_head_AIS3": "es2re_head_AIS3",
         "P_head_AIS4": "es2re_head_AIS4",
@@ -410,7 +410,7 @@ def test_risk_unknown_curve_lists_valid_names():
     with pytest.raises(InputError) as info:
         injury.risk("es2re_head_AIS9", 1000.0)
     assert info.value.field == "curve_name"
-    for name in injury.builtin_curves():
+    for name in injurycurves.builtin_curves():
         assert name in info.value.allowed
     assert "es2re_thorax_AIS3" in str(info.value)
 

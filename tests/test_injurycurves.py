@@ -20,7 +20,7 @@ def phi(z: float) -> float:
 
 
 def test_curves_table():
-    table = injury.curves()
+    table = injurycurves.curves()
     assert isinstance(table, pd.DataFrame)
     assert list(table.columns) == ["name", "body_region", "ais_level", "predictor", "form",
                                    "parameters", "source", "status"]
@@ -108,9 +108,9 @@ def write_entry(tmp_path, **changes):
 def test_user_file_loads_and_adds_to_builtin(tmp_path):
     path = tmp_path / "user.yaml"
     path.write_text(USER_FILE, encoding="utf-8")
-    own = injury.load_curves(path)
+    own = injurycurves.load_curves(path)
     assert own.names == ("user_thorax_AIS3", "user_head_AIS3", "user_pelvis_AIS3")
-    table = injury.curves(path)
+    table = injurycurves.curves(path)
     assert {"es2re_head_AIS3", "user_thorax_AIS3", "user_head_AIS3"} <= set(table["name"])
     assert injury.risk("user_head_AIS3", 1000.0, curves=path) == pytest.approx(
         phi((math.log(1000.0) - 7.0) / 0.5))
@@ -124,7 +124,7 @@ def test_user_file_loads_and_adds_to_builtin(tmp_path):
 def test_user_file_duplicate_of_builtin_name(tmp_path):
     path = write_entry(tmp_path, name="es2re_head_AIS3")
     with pytest.raises(InputError) as info:
-        injury.curves(path)
+        injurycurves.curves(path)
     assert "user_curves.yaml" in str(info.value)
     assert "es2re_head_AIS3" in str(info.value)
 
@@ -153,7 +153,7 @@ def test_user_file_duplicate_of_builtin_name(tmp_path):
 def test_user_file_schema_errors(tmp_path, changes, field, allowed_part):
     path = write_entry(tmp_path, **changes)
     with pytest.raises(InputError) as info:
-        injury.load_curves(path)
+        injurycurves.load_curves(path)
     message = str(info.value)
     assert str(path) in info.value.field  # file
     assert "curves[0] (my_curve)" in info.value.field  # entry
@@ -177,14 +177,14 @@ def test_user_file_structure_errors(tmp_path, text, needle):
     path = tmp_path / "bad.yaml"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(InputError) as info:
-        injury.load_curves(path)
+        injurycurves.load_curves(path)
     assert "bad.yaml" in info.value.field
     assert needle in info.value.allowed
 
 
 def test_user_file_missing(tmp_path):
     with pytest.raises(InputError) as info:
-        injury.load_curves(tmp_path / "nope.yaml")
+        injurycurves.load_curves(tmp_path / "nope.yaml")
     assert "nope.yaml" in str(info.value)
 
 
@@ -193,15 +193,9 @@ def test_user_file_duplicate_within_file(tmp_path):
     body = "\n".join(f"    {k}: {v}" for k, v in VALID_ENTRY.items() if k != "name")
     path.write_text(f"curves:\n  - name: a\n{body}\n  - name: a\n{body}\n", encoding="utf-8")
     with pytest.raises(InputError) as info:
-        injury.load_curves(path)
+        injurycurves.load_curves(path)
     assert "dup.yaml:" in info.value.field and "curves[1]" in info.value.field
     assert info.value.value == "a"
-
-
-def test_injury_reexports_the_catalogue():
-    for name in ("RiskCurve", "CurveSet", "load_curves", "builtin_curves", "combine_curves", "curves",
-                 "FORM_PARAMETERS", "BODY_REGIONS", "STATUSES", "AIS_MIN", "AIS_MAX", "SCHEMA_VERSION"):
-        assert getattr(injury, name) is getattr(injurycurves, name)
 
 
 def test_constants_come_from_the_schema():
