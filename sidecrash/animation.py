@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from .columns import W_DA_kJ, W_DB_kJ
 from .plotting import style as plot_style
 from .plotting.example import defined_crush_m, zone_coverage
 from .atomic import atomic_write, atomic_write_text
@@ -48,7 +49,7 @@ TAIL_FRACTION = 0.3
 
 #: Energy curves of the animation: column, label, colour.
 ENERGY_CURVES = (("E_KA_kJ", "$E_{KA}$", "tab:red"), ("E_KB_kJ", "$E_{KB}$", "tab:blue"),
-                 ("W_DA_kJ", "$W_{DA}$", "tab:orange"), ("W_DB_kJ", "$W_{DB}$", "tab:green"))
+                 (W_DA_kJ, "$W_{DA}$", "tab:orange"), (W_DB_kJ, "$W_{DB}$", "tab:green"))
 
 
 def frame_indices(timeseries: pd.DataFrame, summary: Mapping[str, float], frames: int = DEFAULT_FRAMES) -> np.ndarray:

@@ -30,6 +30,7 @@ import pandas as pd
 import yaml
 from scipy.optimize import least_squares, minimize_scalar
 
+from .columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, W_DA_kJ, W_DB_kJ
 from .errors import InputError
 from .params import PARAMS_DIR, load_parameter_set
 from .scenario import Scenario
@@ -282,9 +283,9 @@ def _speeds_for_energies(params, mass_kg: float, ref_speed_kmh: float, ref_esi_k
     the probes of one step in one batch."""
     speeds = [ref_speed_kmh * math.sqrt(target / ref_esi_kJ) for target in targets_kJ]
     first = _runs([_case(params, mass_kg, v, occupant) for v in speeds])
-    again = [k for k, s in enumerate(first) if math.isfinite(s["E_SI_kJ"]) and s["E_SI_kJ"] > 0]
+    again = [k for k, s in enumerate(first) if math.isfinite(s[E_SI_kJ]) and s[E_SI_kJ] > 0]
     for k in again:
-        speeds[k] *= math.sqrt(targets_kJ[k] / first[k]["E_SI_kJ"])
+        speeds[k] *= math.sqrt(targets_kJ[k] / first[k][E_SI_kJ])
     second = _runs([_case(params, mass_kg, speeds[k], occupant) for k in again])
     out = list(first)
     for k, s in zip(again, second):
@@ -305,26 +306,26 @@ def probe_metrics(params: Mapping[str, Any], spec: CalibrationSpec, stages=("str
     s_ex, *rest = _runs(cases)
     if structure:
         s50 = rest[0]
-        m["E_SI_example_kJ"] = s_ex["E_SI_kJ"]
+        m["E_SI_example_kJ"] = s_ex[E_SI_kJ]
         m["W_DB_B3_example_kJ"] = s_ex["W_DB_B3_kJ"]
         m["W_DB_B5_example_kJ"] = s_ex["W_DB_B5_kJ"]
         m["B3_over_B4_example"] = s_ex["W_DB_B3_kJ"] / s_ex["W_DB_B4_kJ"] if s_ex["W_DB_B4_kJ"] > 0 else float("nan")
         m["t_END_example_s"] = s_ex["t_END_s"]
         m["intrusion_permanent_50kmh_m"] = s50["intrusion_permanent_m"]
         m["restitution_example"] = s_ex["restitution"]
-        m["W_DAB_share_example"] = (s_ex["W_DA_kJ"] + s_ex["W_DB_kJ"]) / (s_ex["E_KA0_kJ"] + s_ex["E_KB0_kJ"])
+        m["W_DAB_share_example"] = (s_ex[W_DA_kJ] + s_ex[W_DB_kJ]) / (s_ex["E_KA0_kJ"] + s_ex[E_KB0_kJ])
     if need_occupant:
         energies = [TORSO_RISK_ENERGY_kJ, *(CHECK_ENERGIES_kJ if "check" in stages else ())]
-        s75, *runs = _speeds_for_energies(params, ex["striking_mass_kg"], ex["striking_speed_kmh"], s_ex["E_SI_kJ"],
+        s75, *runs = _speeds_for_energies(params, ex["striking_mass_kg"], ex["striking_speed_kmh"], s_ex[E_SI_kJ],
                                           energies, True)
-        m["E_SI_torso_probe_kJ"] = s75["E_SI_kJ"]
+        m["E_SI_torso_probe_kJ"] = s75[E_SI_kJ]
         m["P_torso_AIS3_75kJ"] = s75["P_torso_AIS3"]
         m["P_torso_AIS4_75kJ"] = s75["P_torso_AIS4"]
     if "check" in stages:
         low, mid, high = runs
-        m["crossover_below_90kJ"] = low["E_KB_END_kJ"] - low["W_DB_kJ"]
-        m["crossover_above_90kJ"] = high["W_DB_kJ"] - high["E_KB_END_kJ"]
-        shares = [r["W_DA_kJ"] / r["E_SI_kJ"] for r in runs]
+        m["crossover_below_90kJ"] = low[E_KB_END_kJ] - low[W_DB_kJ]
+        m["crossover_above_90kJ"] = high[W_DB_kJ] - high[E_KB_END_kJ]
+        shares = [r[W_DA_kJ] / r[E_SI_kJ] for r in runs]
         m["W_DA_share_spread"] = max(shares) - min(shares)
         m["torso_over_head_AIS3"] = min(r["P_torso_AIS3"] - r["P_head_AIS3"] for r in runs + [s75])
         joint = _joint_at_delta_v(params, ex["striking_mass_kg"], DELTA_V_VALUES_kmh)
@@ -543,7 +544,7 @@ SENSITIVITY_GROUPS = {
     "dummy stiffness": ("dummy.solids", ("k_u_N_per_m", "k_v_N_per_m", "k_door_N_per_m")),
     "clearance": ("dummy.solids", ("clearance_m",)),
 }
-SENSITIVITY_OUTPUTS = ("E_SI_kJ", "max_crush_B_m", "HIC36", "rib_deflection_mm")
+SENSITIVITY_OUTPUTS = (E_SI_kJ, "max_crush_B_m", "HIC36", "rib_deflection_mm")
 
 
 def _scaled(params: Mapping[str, Any], group: str, factor: float) -> dict[str, Any]:

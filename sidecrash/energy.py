@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import cumulative_trapezoid
 
+from .columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, W_DA_kJ, W_DB_kJ
 from .collision import CAR_A, CAR_B, CollisionModel, CollisionRun
 from .units import J_PER_KJ, KMH_TO_M_S, m_s_to_kmh
 
@@ -211,11 +212,11 @@ def book(model: CollisionModel, run: CollisionRun) -> Books:
     summary["t_sep_s"] = float(t[i_sep]) if i_sep is not None else nan
     summary["separated"] = float(i_sep is not None)
     summary["E_KA0_kJ"] = ea[0] * kj
-    summary["E_KB0_kJ"] = eb[0] * kj
+    summary[E_KB0_kJ] = eb[0] * kj
     summary["E_KA_END_kJ"] = at(ea) * kj
-    summary["E_KB_END_kJ"] = at(eb) * kj
-    summary["W_DA_kJ"] = at(w_da) * kj
-    summary["W_DB_kJ"] = at(w_db) * kj
+    summary[E_KB_END_kJ] = at(eb) * kj
+    summary[W_DA_kJ] = at(w_da) * kj
+    summary[W_DB_kJ] = at(w_db) * kj
     summary["W_DA_eq23_kJ"] = at(w_da23) * kj
     summary["W_DB_eq23_kJ"] = at(w_db23) * kj
     for s, name in enumerate(zone_names):
@@ -227,8 +228,8 @@ def book(model: CollisionModel, run: CollisionRun) -> Books:
     summary["W_FB_kJ"] = at(w_fb) * kj
     summary["E_R_kJ"] = at(e_r) * kj
     summary["E_R_eq23_kJ"] = at(e_r23) * kj
-    summary["W_DAB_residual_kJ"] = summary["W_DA_kJ"] + summary["W_DB_kJ"] - summary["W_DA_eq23_kJ"] - summary["W_DB_eq23_kJ"]
-    summary["E_SI_kJ"] = (at(eb) - eb[0] + at(w_db)) * kj
+    summary["W_DAB_residual_kJ"] = summary[W_DA_kJ] + summary[W_DB_kJ] - summary["W_DA_eq23_kJ"] - summary["W_DB_eq23_kJ"]
+    summary[E_SI_kJ] = (at(eb) - eb[0] + at(w_db)) * kj
     summary["E_SI_eq23_kJ"] = (at(eb) - eb[0] + at(w_db23)) * kj
     # Final values (end of the simulation).
     summary["t_final_s"] = float(t[-1])
@@ -302,7 +303,7 @@ def book(model: CollisionModel, run: CollisionRun) -> Books:
         cols[f"W_DB_{name}_kJ"] = w_zone_b[:, s] * kj
         cols[f"W_DB_{name}_eq23_kJ"] = w_zone_b23[:, s] * kj
     cols["E_KA_kJ"], cols["E_KB_kJ"] = ea * kj, eb * kj
-    cols["W_DA_kJ"], cols["W_DB_kJ"] = w_da * kj, w_db * kj
+    cols[W_DA_kJ], cols[W_DB_kJ] = w_da * kj, w_db * kj
     cols["W_DA_eq23_kJ"], cols["W_DB_eq23_kJ"] = w_da23 * kj, w_db23 * kj
     cols["W_TAB_kJ"], cols["W_FA_kJ"], cols["W_FB_kJ"] = w_tab * kj, w_fa * kj, w_fb * kj
     cols["E_R_kJ"] = e_r * kj

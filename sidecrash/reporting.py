@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from .atomic import atomic_write_csv, atomic_write_text
-from .columns import ok_rows
+from .columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, W_DA_kJ, W_DB_kJ, ok_rows
 from .errors import InputError
 from . import schema
 from .yamlio import read_yaml_file
@@ -84,11 +84,11 @@ def _fmt(x: float, digits: int = 3) -> str:
 
 
 def _share(rows: pd.DataFrame, column: str) -> np.ndarray:
-    return PERCENT * rows[column].to_numpy(dtype=float) / rows["E_SI_kJ"].to_numpy(dtype=float)
+    return PERCENT * rows[column].to_numpy(dtype=float) / rows[E_SI_kJ].to_numpy(dtype=float)
 
 
 def _e_kb_star(rows: pd.DataFrame) -> np.ndarray:
-    return (rows["E_KB_END_kJ"] - rows["E_KB0_kJ"]).to_numpy(dtype=float)
+    return (rows[E_KB_END_kJ] - rows[E_KB0_kJ]).to_numpy(dtype=float)
 
 
 def _slope(x: np.ndarray, y: np.ndarray) -> float:
@@ -114,9 +114,9 @@ def _check(spec: Mapping[str, Any], rows: pd.DataFrame, coefficients: pd.DataFra
            delta_v: pd.DataFrame | None) -> tuple[str, str]:
     """(model text, status) of one statement of :data:`STATEMENTS_FILE`."""
     sid = spec["id"]
-    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    e_si = rows[E_SI_kJ].to_numpy(dtype=float)
     e_kb = _e_kb_star(rows)
-    w_db = rows["W_DB_kJ"].to_numpy(dtype=float)
+    w_db = rows[W_DB_kJ].to_numpy(dtype=float)
     if sid in ("kinetic_dominates_below_90kJ", "deformation_dominates_above_90kJ"):
         below = sid.startswith("kinetic")
         mask = e_si < CROSSOVER_kJ if below else e_si > CROSSOVER_kJ
@@ -146,12 +146,12 @@ def _check(spec: Mapping[str, Any], rows: pd.DataFrame, coefficients: pd.DataFra
                 f"E_SI >= {_fmt(cut)} kJ (highest quarter)")
         return text, PASS if (share >= lo).all() and (share <= hi).all() else MISS
     if sid == "wda_share_constant":
-        share = _share(rows, "W_DA_kJ")
+        share = _share(rows, W_DA_kJ)
         spread = float(share.max() - share.min())
         text = f"W_DA/E_SI {_fmt(share.min())}-{_fmt(share.max())} % (spread {_fmt(spread)} percentage points)"
         return text, PASS if spread <= float(spec["max_spread_percent"]) else MISS
     if sid == "front_smaller_than_side":
-        w_da = rows["W_DA_kJ"].to_numpy(dtype=float)
+        w_da = rows[W_DA_kJ].to_numpy(dtype=float)
         k = int((w_da < w_db).sum())
         ratio = w_da / w_db
         return (f"W_DA < W_DB in {k} of {len(rows)} scenarios (W_DA/W_DB {_fmt(ratio.min())}-{_fmt(ratio.max())})",

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from .columns import E_SI_kJ
 from .atomic import atomic_write_csv
 from .errors import InputError
 from .params import load_parameter_set
@@ -54,7 +55,7 @@ QUANTITIES = {
     "static_crush_mm": ("mm", "permanent crush of the compartment zones (B3-B5)"),
     "max_crush_cm": ("cm", "permanent crush of the compartment zones (B3-B5)"),
     "b_pillar_to_seat_centreline_cm": ("cm", "permanent B-pillar crush less the side-to-seat-centreline distance"),
-    "E_SI_kJ": ("kJ", "side impact energy (eq. 2)"),
+    E_SI_kJ: ("kJ", "side impact energy (eq. 2)"),
     "HIC36": ("-", "head injury criterion"),
     "rib_deflection_mm": ("mm", "largest rib deflection"),
     "P_head_AIS3": ("-", "head AIS3+ risk"),
@@ -95,7 +96,7 @@ def model_quantities(result) -> dict[str, float]:
         "max_crush_cm": 1e2 * permanent,
         "b_pillar_to_seat_centreline_cm": 1e2 * (s["permanent_crush_B4_m"] - (half_width - seat)),
     }
-    for key in ("E_SI_kJ", "HIC36", "rib_deflection_mm", "P_head_AIS3", "P_torso_AIS3", "P_joint_AIS4"):
+    for key in (E_SI_kJ, "HIC36", "rib_deflection_mm", "P_head_AIS3", "P_torso_AIS3", "P_joint_AIS4"):
         out[key] = float(s[key])
     return {k: float(v) for k, v in out.items()}
 

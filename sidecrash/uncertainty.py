@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from .columns import E_SI_kJ, W_DB_kJ
 from .analysis import riskfit
 from .atomic import atomic_write_csv, atomic_write_parquet
 from .errors import InputError
@@ -60,7 +61,7 @@ UNCERTAINTY_DIR = Path(__file__).resolve().parent / "data" / "uncertainty"
 DEFAULT_UNCERTAINTY: dict[str, Any] = section_defaults("uncertainty")
 
 #: Outputs whose Sobol indices are computed (summary names).
-SENSITIVITY_OUTPUTS = ("E_SI_kJ", "W_DB_kJ", "HIC36", "rib_deflection_mm", "P_torso_AIS3", "P_head_AIS3",
+SENSITIVITY_OUTPUTS = (E_SI_kJ, W_DB_kJ, "HIC36", "rib_deflection_mm", "P_torso_AIS3", "P_head_AIS3",
                        "P_joint_AIS4")
 
 #: A band is drawn at an E_SI only where at least this share of the draws have data around it [-].
@@ -309,18 +310,18 @@ def draw_fits(runs: pd.DataFrame, fit: Mapping[str, Any]) -> pd.DataFrame:
     lo, hi = float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"])
     out = []
     for draw, group in rows.groupby("draw", sort=True):
-        inside = group.loc[(group["E_SI_kJ"] >= lo) & (group["E_SI_kJ"] <= hi)]
+        inside = group.loc[(group[E_SI_kJ] >= lo) & (group[E_SI_kJ] <= hi)]
         for region, levels in (("head", fit["head_ais_levels"]), ("torso", fit["torso_ais_levels"])):
             for level in levels:
                 column = riskfit.risk_column(region, level)
                 try:
-                    f = riskfit.fit_logit(inside["E_SI_kJ"].to_numpy(), inside[column].to_numpy(), fit["cov_type"])
+                    f = riskfit.fit_logit(inside[E_SI_kJ].to_numpy(), inside[column].to_numpy(), fit["cov_type"])
                     a, b = (float(v) for v in f.params)
                 except InputError:
                     a = b = float("nan")
                 out.append({"draw": int(draw), "region": region, "ais_level": int(level), "a": a, "b": b,
-                            "n": int(len(inside)), "E_SI_min_kJ": float(inside["E_SI_kJ"].min()),
-                            "E_SI_max_kJ": float(inside["E_SI_kJ"].max())})
+                            "n": int(len(inside)), "E_SI_min_kJ": float(inside[E_SI_kJ].min()),
+                            "E_SI_max_kJ": float(inside[E_SI_kJ].max())})
     return pd.DataFrame.from_records(out)
 
 
@@ -344,7 +345,7 @@ def risk_bands(fits: pd.DataFrame, n_points: int = 61) -> pd.DataFrame:
         energy = np.linspace(e_lo, e_hi, n_points)
         curves = riskfit.logit_risk(g["a"].to_numpy()[:, None], g["b"].to_numpy()[:, None], energy[None, :])
         q = np.quantile(curves, BAND_QUANTILES, axis=0)
-        frame = pd.DataFrame({"region": region, "ais_level": int(level), "E_SI_kJ": energy})
+        frame = pd.DataFrame({"region": region, "ais_level": int(level), E_SI_kJ: energy})
         for k, qq in zip(BAND_QUANTILES, q):
             frame[f"q{int(round(100 * k)):02d}"] = qq
         frame["n_draws"] = len(g)
@@ -396,10 +397,10 @@ def energy_bands(bands: pd.DataFrame, region: str, level: int, risk: float) -> d
     energies a reconstruction cannot tell apart given the input uncertainty (90 % band). NaN
     where a curve does not reach the risk within the band's energies (never extrapolated).
     """
-    g = bands.loc[(bands["region"] == region) & (bands["ais_level"] == int(level))].sort_values("E_SI_kJ")
+    g = bands.loc[(bands["region"] == region) & (bands["ais_level"] == int(level))].sort_values(E_SI_kJ)
     if g.empty:
         raise InputError("region, level", (region, level), "a region and level of the uncertainty study's bands")
-    e = g["E_SI_kJ"].to_numpy()
+    e = g[E_SI_kJ].to_numpy()
     out = {}
     for q in ("q05", "q50", "q95"):
         curve = g[q].to_numpy()
@@ -431,13 +432,13 @@ def sufficiency_test(simulations: pd.DataFrame, fit: Mapping[str, Any]) -> pd.Da
     ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK].copy()
     ok["mass_ratio"] = mass_ratio(ok)
     lo, hi = float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"])
-    ok = ok.loc[(ok["E_SI_kJ"] >= lo) & (ok["E_SI_kJ"] <= hi)]
+    ok = ok.loc[(ok[E_SI_kJ] >= lo) & (ok[E_SI_kJ] <= hi)]
     out = []
     for region, levels in (("head", fit["head_ais_levels"]), ("torso", fit["torso_ais_levels"])):
         for level in levels:
             y = ok[riskfit.risk_column(region, level)].to_numpy(dtype=float)
-            x0 = sm.add_constant(ok[["E_SI_kJ"]].to_numpy(dtype=float))
-            x1 = sm.add_constant(ok[["E_SI_kJ", "mass_ratio"]].to_numpy(dtype=float))
+            x0 = sm.add_constant(ok[[E_SI_kJ]].to_numpy(dtype=float))
+            x1 = sm.add_constant(ok[[E_SI_kJ, "mass_ratio"]].to_numpy(dtype=float))
             f0 = sm.GLM(y, x0, family=sm.families.Binomial()).fit()
             f1 = sm.GLM(y, x1, family=sm.families.Binomial()).fit()
             n = len(y)
@@ -510,7 +511,7 @@ def plot_risk_bands(bands: pd.DataFrame, coefficients: pd.DataFrame | None, path
     pairs = list(bands.groupby(["region", "ais_level"], sort=True))
     fig, axes = plt.subplots(1, len(pairs), figsize=(3.2 * len(pairs), 3.4), squeeze=False, sharey=True)
     for ax, ((region, level), g) in zip(axes[0], pairs):
-        e = g["E_SI_kJ"].to_numpy()
+        e = g[E_SI_kJ].to_numpy()
         ax.fill_between(e, g["q05"], g["q95"], color="C0", alpha=0.2, label="90 % band")
         ax.fill_between(e, g["q25"], g["q75"], color="C0", alpha=0.4, label="50 % band")
         ax.plot(e, g["q50"], color="C0", lw=2, label="median of the draws")
@@ -563,7 +564,7 @@ def plot_sufficiency(simulations: pd.DataFrame, tests: pd.DataFrame, path: str |
     ok = simulations.loc[simulations[STATUS_COLUMN] == STATUS_OK]
     ratio = mass_ratio(ok)
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    sc = ax.scatter(ok["E_SI_kJ"], ok["P_torso_AIS3"], c=ratio, cmap="viridis", s=16)
+    sc = ax.scatter(ok[E_SI_kJ], ok["P_torso_AIS3"], c=ratio, cmap="viridis", s=16)
     fig.colorbar(sc, ax=ax, label="mass ratio m_A / m_B [-]")
     row = tests.loc[(tests["region"] == "torso") & (tests["ais_level"] == 3)]
     if len(row) == 1:

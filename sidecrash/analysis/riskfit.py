@@ -194,7 +194,7 @@ def _fit_data_schema(n: int) -> dict[str, Any]:
     energies): at least :data:`MIN_FIT_POINTS` finite energies [kJ], as many finite risks in
     [0, 1] [-]."""
     return {"properties": {
-        "E_SI_kJ": {"type": "array", "minItems": MIN_FIT_POINTS,
+        E_SI_kJ: {"type": "array", "minItems": MIN_FIT_POINTS,
                     "x-allowed": f"a 1-d array of at least {MIN_FIT_POINTS} points in the fit interval",
                     "items": {"type": "number", "x-allowed": "a finite energy [kJ]"}},
         "risk": {"type": "array", "minItems": n, "maxItems": n, "x-allowed": f"a 1-d array of the shape of E_SI_kJ ({n},)",

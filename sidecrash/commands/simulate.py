@@ -8,13 +8,14 @@ from pathlib import Path
 
 from tabulate import tabulate
 
+from ..columns import E_KB_END_kJ, E_SI_kJ, W_DA_kJ, W_DB_kJ
 from ..atomic import atomic_write_json, atomic_write_parquet
 from ..errors import InputError
 from ..limits import NO_COLLISION, collision_happened
 from ..params import available_parameter_sets
 
 #: Summary values printed after a run (all of them are in summary.json).
-HEADLINE = ("E_SI_kJ", "t_END_s", "W_DB_kJ", "W_DA_kJ", "E_KB_END_kJ", "max_crush_B_m", "delta_v_B_kmh", "HIC36",
+HEADLINE = (E_SI_kJ, "t_END_s", W_DB_kJ, W_DA_kJ, E_KB_END_kJ, "max_crush_B_m", "delta_v_B_kmh", "HIC36",
             "rib_deflection_mm", "P_joint_AIS3", "E_R_kJ")
 
 

@@ -25,6 +25,7 @@ import pandas as pd
 import shapely
 from matplotlib.figure import Figure
 
+from ..columns import W_DA_kJ, W_DB_kJ
 from ..units import M_PER_MM
 from .style import (CG_MARKER, CONTOUR_FRACTIONS, CRUSH_CMAP, DEFAULT_DPI, LINE_WIDTH, MIN_COVERED_FRACTION,
                     NO_DATA_ALPHA, NO_DATA_COLOUR, N_PER_KN, PERCENT, S_PER_MS, SIZE_ONE, SIZE_TOP_VIEW, SIZE_TWO,
@@ -70,8 +71,8 @@ def fig12b_energy_time(timeseries: pd.DataFrame, summary: Mapping[str, float]) -
     # The paper's colours (E_KA red, E_KB blue), the same as the animation's.
     for column, label, colour in (("E_KA_kJ", "$E_{KA}$ kinetic energy, car A", "tab:red"),
                                   ("E_KB_kJ", "$E_{KB}$ kinetic energy, car B", "tab:blue"),
-                                  ("W_DA_kJ", "$W_{DA}$ deformation work, car A", "tab:orange"),
-                                  ("W_DB_kJ", "$W_{DB}$ deformation work, car B", "tab:green")):
+                                  (W_DA_kJ, "$W_{DA}$ deformation work, car A", "tab:orange"),
+                                  (W_DB_kJ, "$W_{DB}$ deformation work, car B", "tab:green")):
         ax.plot(t, timeseries[column], lw=LINE_WIDTH, color=colour, label=label)
     mark_t_end(ax, summary)
     style_axes(ax, "time $t$ [ms]", "energy [kJ]", "Energy balance of the example collision (Fig. 12b)")
@@ -280,7 +281,7 @@ def fig16_zone_work(timeseries: pd.DataFrame, summary: Mapping[str, float]) -> F
     t = time_ms(timeseries)
     zones = _active_zones(timeseries)
     work = timeseries[[f"W_DB_{z}_kJ" for z in zones]].to_numpy(dtype=float)
-    total = timeseries["W_DB_kJ"].to_numpy(dtype=float)
+    total = timeseries[W_DB_kJ].to_numpy(dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
         share = np.where(total[:, None] > 0, PERCENT * work / total[:, None], np.nan)
     fig, (ax_w, ax_s) = plt.subplots(1, 2, figsize=SIZE_TWO, layout="constrained")

@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from ..analysis import riskfit
-from ..columns import ok_rows
+from ..columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, W_DA_kJ, W_DB_kJ, ok_rows
 from ..errors import InputError
 from .style import (CROSSOVER_kJ, CURVE_POINTS, DEFAULT_DPI, EXPERIMENT_COLOUR, LINE_WIDTH, MARKER_SIZE, MASS_CMAP,
                     MODEL_CURVE_COLOUR, NO_DATA_ALPHA, NO_DATA_COLOUR, NO_DATA_LABEL, PERCENT, REFERENCE_COLOUR,
@@ -49,7 +49,7 @@ def _ok(simulations: pd.DataFrame) -> pd.DataFrame:
     rows = ok_rows(simulations)
     if rows.empty:
         raise InputError("simulations", "no successful scenario", "at least one row with status ok")
-    return rows.sort_values("E_SI_kJ", kind="stable")
+    return rows.sort_values(E_SI_kJ, kind="stable")
 
 
 def energy_shares(simulations: pd.DataFrame) -> pd.DataFrame:
@@ -62,14 +62,14 @@ def energy_shares(simulations: pd.DataFrame) -> pd.DataFrame:
         ``dissipated`` (= W_TAB + W_FA + W_FB), sorted by E_SI.
     """
     rows = _ok(simulations)
-    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
-    e_kb = (rows["E_KB_END_kJ"] - rows["E_KB0_kJ"]).to_numpy(dtype=float)
+    e_si = rows[E_SI_kJ].to_numpy(dtype=float)
+    e_kb = (rows[E_KB_END_kJ] - rows[E_KB0_kJ]).to_numpy(dtype=float)
     dissipated = (rows["W_TAB_kJ"] + rows["W_FA_kJ"] + rows["W_FB_kJ"]).to_numpy(dtype=float)
     return pd.DataFrame({
-        "E_SI_kJ": e_si,
+        E_SI_kJ: e_si,
         "E_KB_star": PERCENT * e_kb / e_si,
-        "W_DB": PERCENT * rows["W_DB_kJ"].to_numpy(dtype=float) / e_si,
-        "W_DA": PERCENT * rows["W_DA_kJ"].to_numpy(dtype=float) / e_si,
+        "W_DB": PERCENT * rows[W_DB_kJ].to_numpy(dtype=float) / e_si,
+        "W_DA": PERCENT * rows[W_DA_kJ].to_numpy(dtype=float) / e_si,
         "dissipated": PERCENT * dissipated / e_si,
     })
 
@@ -123,7 +123,7 @@ def fig17a_energy_shares(simulations: pd.DataFrame) -> Figure:
         "dissipated": "$W_{TAB}+W_{FA}+W_{FB}$ friction between cars, tyres",
     }
     fig, axes = plt.subplots(2, 2, figsize=(10.0, 7.4), layout="constrained", sharex=True)
-    e_si = shares["E_SI_kJ"].to_numpy()
+    e_si = shares[E_SI_kJ].to_numpy()
     for ax, (column, label) in zip(axes.flat, labels.items()):
         ax.scatter(e_si, shares[column], s=MARKER_SIZE, c=mass, cmap=MASS_CMAP, norm=norm, edgecolors="0.2",
                    linewidths=0.3)
@@ -151,7 +151,7 @@ def fig17b_zone_shares(simulations: pd.DataFrame) -> Figure:
     mass ratio m_A/m_B, common axes.
     """
     rows = _ok(simulations)
-    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    e_si = rows[E_SI_kJ].to_numpy(dtype=float)
     mass = _striking_mass(simulations)
     norm = _mass_norm(mass)
     zones = zones_of(rows)
@@ -186,7 +186,7 @@ def _risk_rows(frame: pd.DataFrame | None, column: str) -> tuple[np.ndarray, np.
     if frame is None or frame.empty or column not in frame.columns:
         return np.array([]), np.array([])
     rows = ok_rows(frame)
-    e_si, risk = rows["E_SI_kJ"].to_numpy(dtype=float), rows[column].to_numpy(dtype=float)
+    e_si, risk = rows[E_SI_kJ].to_numpy(dtype=float), rows[column].to_numpy(dtype=float)
     keep = np.isfinite(e_si) & np.isfinite(risk)
     return e_si[keep], risk[keep]
 
@@ -299,7 +299,7 @@ def fig_risk(simulations: pd.DataFrame, coefficients: pd.DataFrame, region: str,
     width = (SIZE_ONE if len(levels) == 1 else (SIZE_TWO if len(levels) == 2 else SIZE_THREE))[0]
     fig, axes = plt.subplots(1, len(levels), figsize=(width + 1.0, RISK_FIGURE_HEIGHT), layout="constrained",
                              squeeze=False, sharey=True)
-    e_si = rows["E_SI_kJ"].to_numpy(dtype=float)
+    e_si = rows[E_SI_kJ].to_numpy(dtype=float)
     mass = _striking_mass(simulations)
     norm = _mass_norm(mass)
     x_right = float(np.nanmax(e_si))
