@@ -4,6 +4,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ..columns import E_SI_kJ
+
 #: Where the default study (config/config.yaml, output.name ``study``) writes the fitted
 #: coefficients (the analogue of the paper's Table 4).
 DEFAULT_COEFFICIENTS = Path("results/study/risk_coefficients.csv")
@@ -23,7 +25,7 @@ def add_coefficient_options(p: argparse.ArgumentParser) -> None:
 
 
 #: Columns a risk-band table must have (sidecrash.uncertainty.risk_bands).
-BAND_COLUMNS = ("region", "ais_level", "E_SI_kJ", "q05", "q50", "q95")
+BAND_COLUMNS = ("region", "ais_level", E_SI_kJ, "q05", "q50", "q95")
 
 
 def read_bands(path: Path):
