@@ -8,4 +8,7 @@
     The paper's Table 5: crash tests against the model at the same side impact energy.
 :mod:`~sidecrash.analysis.reconstruct`
     Accident reconstruction with the fitted curves (the paper's sect. 3).
+:mod:`~sidecrash.analysis.tables`
+    Result tables read back as inputs (coefficients, risk bands, study tables), checked by
+    schemas built from their columns.
 """
