@@ -24,7 +24,7 @@ rule experiments:
 
 rule fit_risk_experiments:
     input:
-        experiments=result("experiments.parquet"),
+        experiments=rules.experiments.output.experiments,
     output:
         coefficients=result("risk_coefficients_experiments.csv"),  # shown as HTML: rule table_pages
     params:
@@ -43,8 +43,8 @@ rule fit_risk_experiments:
 
 rule energy_balance_comparison:
     input:
-        simulations=result("simulations.parquet"),
-        experiments=result("experiments.parquet"),
+        simulations=rules.gather_simulations.output.simulations,
+        experiments=rules.experiments.output.experiments,
     output:
         table=result("energy_balance_comparison.csv"),  # shown as HTML: rule table_pages
     params:
@@ -62,7 +62,7 @@ rule energy_balance_comparison:
 
 rule literature_marks:
     input:
-        simulations=result("simulations.parquet"),
+        simulations=rules.gather_simulations.output.simulations,
         reference_points=reference_points_file(),
     output:
         marks=result("literature_reference_marks.csv"),  # shown as HTML: rule table_pages
