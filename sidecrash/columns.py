@@ -67,8 +67,9 @@ IMPACT_ENERGY_kJ = "impact_energy_kJ"
 #: Name suffix -> unit, longest suffix first where two share an ending.
 UNIT_SUFFIXES: dict[str, str] = {
     "_kJ": "kJ", "_J": "J", "_kN": "kN", "_N": "N", "_kmh": "km/h", "_m_s2": "m/s^2", "_m_s": "m/s",
-    "_mm": "mm", "_m": "m", "_kg": "kg", "_deg": "deg", "_rad": "rad", "_ms": "ms", "_s": "s", "_g": "g",
-    "_N_per_m": "N/m", "_s_per_m": "s/m",
+    "_rad_s2": "rad/s^2", "_rad_s": "rad/s", "_mm": "mm", "_m": "m", "_kg_m2": "kg m^2", "_kg": "kg",
+    "_deg": "deg", "_rad": "rad", "_ms": "ms", "_s": "s", "_g": "g",
+    "_N_per_m": "N/m", "_N_s_per_m": "N s/m", "_s_per_m": "s/m",
 }
 
 _SUFFIX_RE = re.compile("(" + "|".join(re.escape(s) for s in sorted(UNIT_SUFFIXES, key=len, reverse=True)) + ")$")

@@ -32,7 +32,7 @@ from .errors import InputError, excerpt
 
 __all__ = ["SCHEMA_DIR", "schema_names", "load_schema", "validate", "violation", "Violation", "subschema",
            "dotted_path",
-           "with_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule", "bundled_path",
+           "fill_defaults", "defaults", "require_keys", "require_unique", "first_broken_rule", "bundled_path",
            "finite_number"]
 
 #: Folder of the bundled data files' schemas (``<name>.schema.yaml``).
@@ -315,30 +315,20 @@ def defaults(schema: str | Path | Mapping[str, Any]) -> dict[str, Any]:
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
     out: dict[str, Any] = {}
-    _fill(out, schema)
+    fill_defaults(out, schema)
     return out
 
 
-def _fill(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
+def fill_defaults(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
+    """Fill in place the defaults ``schema`` states for the properties ``instance`` lacks,
+    nested objects included (a default is deep-copied, never shared)."""
     for key, sub in (schema.get("properties") or {}).items():
         if not isinstance(sub, Mapping):
             continue
         if key not in instance and "default" in sub:
             instance[key] = copy.deepcopy(sub["default"])
         if isinstance(instance.get(key), dict):
-            _fill(instance[key], sub)
-
-
-def with_defaults(instance: Mapping[str, Any], schema: str | Path | Mapping[str, Any], where: str) -> dict[str, Any]:
-    """Validate ``instance``, then return a deep copy with the schema's defaults filled in
-    (and validate again, so a default that a schema got wrong is caught)."""
-    if not isinstance(schema, Mapping):
-        schema = load_schema(schema)
-    validate(instance, schema, where)
-    out = copy.deepcopy(dict(instance))
-    _fill(out, schema)
-    validate(out, schema, where)
-    return out
+            fill_defaults(instance[key], sub)
 
 
 def require_keys(section: str, config: Any, allowed: Mapping[str, Any] | Sequence[str]) -> dict[str, Any]:

@@ -32,6 +32,7 @@ from typing import Any
 import pandas as pd
 
 from .errors import InputError, excerpt
+from .schema import fill_defaults
 from .yamlio import read_yaml_file
 
 __all__ = [
@@ -117,14 +118,6 @@ def read_config_files(paths: Sequence[str | Path]) -> dict[str, Any]:
     return config
 
 
-def _fill_defaults(instance: dict[str, Any], schema: Mapping[str, Any]) -> None:
-    for key, sub in (schema.get("properties") or {}).items():
-        if key not in instance and "default" in sub:
-            instance[key] = copy.deepcopy(sub["default"])
-        if isinstance(instance.get(key), dict):
-            _fill_defaults(instance[key], sub)
-
-
 def _load_schema(schema: str | Path | Mapping[str, Any] | None) -> Mapping[str, Any]:
     if isinstance(schema, Mapping):
         return schema
@@ -157,7 +150,7 @@ def apply_schema(config: Mapping[str, Any], schema: str | Path | Mapping[str, An
     validator = jsonschema.Draft202012Validator(schema)
     error = jsonschema.exceptions.best_match(validator.iter_errors(out))
     if error is None:
-        _fill_defaults(out, schema)
+        fill_defaults(out, schema)
         error = jsonschema.exceptions.best_match(validator.iter_errors(out))
     if error is not None:
         where = ".".join(str(part) for part in error.absolute_path) or "config"

@@ -130,20 +130,17 @@ def test_subschema_resolves_references():
         schema.subschema("params", "nope")
 
 
-def test_defaults_and_with_defaults():
+def test_defaults_and_fill_defaults():
     sub = {"type": "object", "properties": {
         "a": {"type": "number", "default": 1.0},
         "s": {"type": "object", "default": {}, "properties": {"b": {"type": "string", "default": "x"}}}}}
     assert schema.defaults(sub) == {"a": 1.0, "s": {"b": "x"}}
-    given = {"s": {}}
-    filled = schema.with_defaults(given, sub, "doc")
-    assert filled == {"a": 1.0, "s": {"b": "x"}} and given == {"s": {}}
-    with pytest.raises(InputError):
-        schema.with_defaults({"a": "x"}, sub, "doc")
-    wrong = {"type": "object", "properties": {"a": {"type": "number", "default": "x"}}}
-    with pytest.raises(InputError) as info:
-        schema.with_defaults({}, wrong, "doc")
-    assert info.value.field == "doc.a"
+    given = {"s": {}, "a": 2.0}
+    schema.fill_defaults(given, sub)
+    assert given == {"a": 2.0, "s": {"b": "x"}}  # a given value is kept, a missing nested one filled
+    first, second = schema.defaults(sub), schema.defaults(sub)
+    first["s"]["b"] = "changed"
+    assert second["s"]["b"] == "x"  # defaults are copies, not shared
 
 
 def test_require_keys():

@@ -47,8 +47,6 @@ DEFAULT_DPI = 150
 #: Figure sizes [inch]: one panel, two panels side by side, three panels side by side.
 SIZE_ONE, SIZE_TWO, SIZE_THREE = (7.0, 4.6), (11.0, 4.4), (14.0, 4.4)
 
-#: Figure size of the energy-share plots (room for the legend) [inch].
-SIZE_SHARES = (8.0, 5.6)
 
 #: Figure size of the top view (two equal-aspect panels) [inch].
 SIZE_TOP_VIEW = (9.0, 6.0)
@@ -71,8 +69,8 @@ GRID_ALPHA, ZONE_ALPHA = 0.3, 0.45
 #: Offset of the t_END label from the top of its line [points].
 T_END_LABEL_OFFSET = (3, -12)
 
-#: Colours of the risk figures: model points and curve, crash tests, cited reference marks.
-MODEL_COLOUR, MODEL_CURVE_COLOUR, EXPERIMENT_COLOUR, REFERENCE_COLOUR = "tab:red", "darkred", "0.1", "tab:blue"
+#: Colours of the risk figures: the model's curve, crash tests, cited reference marks.
+MODEL_CURVE_COLOUR, EXPERIMENT_COLOUR, REFERENCE_COLOUR = "darkred", "0.1", "tab:blue"
 
 #: Marker and size [pt^2] of a cited literature reference point (distinct from every data point).
 REFERENCE_MARKER, REFERENCE_MARKER_SIZE = "*", 160.0
