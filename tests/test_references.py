@@ -45,3 +45,31 @@ def test_every_cited_key_is_a_reference():
     assert len(citations) >= 10  # the parameter sets, scenarios, curves and readers cite by key
     missing = sorted((path, key) for path, key in citations if key not in keys)
     assert not missing, missing
+
+
+def _resolves(dotted: str) -> bool:
+    import importlib
+
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        try:
+            for name in parts[i:]:
+                obj = getattr(obj, name)
+        except AttributeError:
+            return False
+        return True
+    return False
+
+
+def test_every_sidecrash_name_in_the_docs_exists():
+    """A module, function or constant the README and docs name in backquotes (``sidecrash.x.y``)
+    is there: a move that forgets the docs fails here."""
+    named = {(str(path.relative_to(ROOT)), name)
+             for path in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+             for name in re.findall(r"`(sidecrash(?:\.\w+)+)", path.read_text(encoding="utf-8"))}
+    assert len(named) >= 20
+    assert sorted((path, name) for path, name in named if not _resolves(name)) == []
