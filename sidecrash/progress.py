@@ -82,19 +82,20 @@ class Progress:
             self._last = now
             self._emit(self._line())
 
-    def close(self) -> None:
-        """End: close the bar, or write the final line."""
+    def close(self, done: bool = True) -> None:
+        """End: close the bar, or write the final line (only when the work is ``done``: a run
+        stopped by an error leaves the error as the last, single line)."""
         if self._bar is not None:
             self._bar.close()
             self._bar = None
-        else:
+        elif done:
             self._emit(self._line() + " (done)")
 
     def __enter__(self) -> "Progress":
         return self
 
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
+    def __exit__(self, exc_type: Any, *exc: Any) -> None:
+        self.close(done=exc_type is None)
 
 
 @contextlib.contextmanager

@@ -65,6 +65,19 @@ def test_bad_input_of_the_risk_commands_is_one_line(argv, needle, capsys):
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
 
 
+@pytest.mark.parametrize("argv, needle", [
+    (["validate", "--params", "no-such-car", "--out", "never/validation"], "no-such-car"),
+    (["calibrate", "--spec", "no-such-spec"], "no-such-spec"),
+])
+def test_bad_input_of_the_long_commands_is_one_line(argv, needle, capsys, tmp_path, monkeypatch):
+    """A command with a progress line stops at bad input with the error as its only line."""
+    monkeypatch.chdir(tmp_path)
+    code, _, err = _run(argv, capsys)
+    assert code == EXIT_BAD_INPUT and needle in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err and "(done)" not in err
+    assert not any(tmp_path.iterdir())  # nothing written
+
+
 def test_version(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["--version"])

@@ -21,6 +21,17 @@ def test_progress_lines_when_not_on_a_terminal(monkeypatch):
                      "calibrate: 5 collisions simulated in 70 s (done)"]
 
 
+def test_work_stopped_by_an_error_writes_no_done_line(monkeypatch):
+    monkeypatch.setattr(logging.getLogger(), "handlers", [])
+    stream = io.StringIO()
+    try:
+        with progress.Progress("validate", unit="collisions simulated", stream=stream, interval_s=30.0):
+            raise ValueError("bad input")
+    except ValueError:
+        pass
+    assert stream.getvalue() == ""
+
+
 def test_progress_bar_on_a_terminal_and_call_counting():
     class Tty(io.StringIO):
         def isatty(self):
