@@ -289,12 +289,13 @@ def _check_uncertainty(config: Mapping[str, Any]) -> None:
     _check_model("uncertainty", scenario)
 
 
-def section_schema(section: str, key: str | None = None) -> dict[str, Any]:
+def section_schema(section: str, key: str | None = None, complete: bool = True) -> dict[str, Any]:
     """The schema node of one config section (or of one key of it) as a schema of its own.
 
-    The root's ``$defs`` are kept, so that the node's ``$ref`` resolve. A section node requires
-    every key of the section: a section handed to the library from Python is complete (the
-    workflow fills in the defaults with :func:`apply_schema` first).
+    The root's ``$defs`` are kept, so that the node's ``$ref`` resolve. With ``complete`` a
+    section node requires every key of the section: a section handed to the library from
+    Python is complete (the workflow fills in the defaults with :func:`apply_schema` first);
+    without, missing keys are left to the schema's defaults.
 
     Parameters
     ----------
@@ -302,6 +303,8 @@ def section_schema(section: str, key: str | None = None) -> dict[str, Any]:
         ``study``, ``fit``, ``delta_v``, ...
     key : str, optional
         One key of the section (``min_tests_fit``): the node of that key alone.
+    complete : bool
+        Require every key of the section (default).
     """
     from .schema import load_schema
 
@@ -309,7 +312,7 @@ def section_schema(section: str, key: str | None = None) -> dict[str, Any]:
     node = dict(root["properties"][section])
     if key is not None:
         node = dict(node["properties"][key])
-    elif "properties" in node:
+    elif complete and "properties" in node:
         node["required"] = list(node["properties"])
     node["$defs"] = root.get("$defs", {})
     return node

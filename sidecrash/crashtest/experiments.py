@@ -33,8 +33,8 @@ from ..atomic import atomic_write_parquet
 from ..columns import E_KB0_kJ, E_KB_END_kJ, E_SI_kJ, ERROR_COLUMN, NOTES_COLUMN, STATUS_COLUMN, STATUS_FAILED, \
     STATUS_OK, W_DB_kJ
 from ..errors import InputError
-from ..schema import load_schema, validate
-from ..studyconfig import SCHEMA_PATH, section_defaults
+from ..schema import validate
+from ..studyconfig import section_defaults, section_schema
 from . import fetch as fetching
 from . import metrics
 from .metrics import EXPERIMENT_METRICS, TEXT_COLUMNS, MetricOptions
@@ -57,8 +57,9 @@ log = logging.getLogger(__name__)
 
 
 def experiments_schema() -> Mapping[str, Any]:
-    """The ``experiments`` node of the workflow's config schema (keys, types, ranges, defaults)."""
-    return load_schema(SCHEMA_PATH)["properties"]["experiments"]
+    """The ``experiments`` node of the workflow's config schema (keys, types, ranges, defaults);
+    keys it lacks take their defaults."""
+    return section_schema("experiments", complete=False)
 
 
 #: Defaults of the ``experiments`` configuration section, read from its schema.
