@@ -69,7 +69,7 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
     ----------
     name_or_path : str, Path or mapping
         A bundled set's name (see :func:`available_parameter_sets`), a path to a YAML file, or
-        an already loaded mapping (returned as a deep copy).
+        an already loaded mapping (returned as a copy, :func:`sidecrash.yamlio.copy_tree`).
 
     Raises
     ------
@@ -79,7 +79,7 @@ def load_parameter_set(name_or_path: str | Path | Mapping[str, Any]) -> dict[str
         named ``<file>: <dotted key>``).
     """
     if isinstance(name_or_path, Mapping):
-        return copy.deepcopy(dict(name_or_path))
+        return copy_tree(dict(name_or_path))
     path = schema.bundled_path(name_or_path, PARAMS_DIR, "params", "a parameter-set file")
     data = _read_cached(path, "params")
     data.setdefault("name", path.stem)

@@ -5,7 +5,6 @@ to SI where the simulator reads them.
 """
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
 from collections.abc import Mapping
@@ -15,7 +14,7 @@ from typing import Any
 from . import schema
 from .errors import InputError, excerpt
 from .limits import check_scenario_numbers
-from .yamlio import read_yaml_file
+from .yamlio import copy_tree, read_yaml_file
 
 __all__ = ["Scenario", "DEFAULT_SCENARIO", "ID_HEX_DIGITS", "canonical_json", "data_fingerprint", "scenario_id", "text_id"]
 
@@ -82,8 +81,9 @@ _OPTIONAL_NUMBERS = {("striking", "mass_kg"), ("struck", "mass_kg"),
 
 def _merge(base: dict[str, Any], update: Mapping[str, Any]) -> dict[str, Any]:
     """``base`` with the sections and keys of ``update`` (unknown ones kept: the schema names
-    them)."""
-    out = copy.deepcopy(base)
+    them); ``base`` is copied (:func:`sidecrash.yamlio.copy_tree`), ``update``'s values are
+    taken as they are."""
+    out = copy_tree(base)
     for key, value in update.items():
         if isinstance(out.get(key), dict) and isinstance(value, Mapping):
             out[key] = _merge(out[key], value)
@@ -197,8 +197,9 @@ class Scenario:
         return Scenario(_merge(self.data, _nest(overrides)))
 
     def to_dict(self) -> dict[str, Any]:
-        """A deep copy of the scenario data."""
-        return copy.deepcopy(self.data)
+        """A copy of the scenario data (new dicts and lists all the way down,
+        :func:`sidecrash.yamlio.copy_tree`)."""
+        return copy_tree(self.data)
 
     # -- validation ---------------------------------------------------------------------
     def _validate(self) -> None:
