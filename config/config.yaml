@@ -110,9 +110,9 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
       - {striking_class: small-car, striking_mass_kg: 1000.0, struck_class: van-3500}
       - {striking_class: van-3500, striking_mass_kg: 3500.0, struck_class: small-car}
     striking_speed_kmh: [25.0, 26.25, 27.5, 28.75, 30.0, 31.25, 32.5, 33.75, 35.0, 36.25, 37.5, 38.75, 40.0, 45.0, 52.5, 60.0, 64.0]
-                                 #   speeds [km/h]: 1.25 km/h apart below 40 so that 90 % of the draws have a point
-                                 #   within about 1 kJ above the
-                                 #   study's lowest fitted E_SI (30 kJ), and 64 so that 90 % reach its top (305 kJ)
+                                 #   speeds [km/h]: 1.25 km/h apart below 40 so that every draw has points within
+                                 #   about 1.5 kJ either side of the fit's lower end (30 kJ; a draw's fit takes the
+                                 #   nearest point outside each end), and 64 so that 90 % reach the study's top (305 kJ)
     struck_mass_kg: [null]       #   struck-car masses [kg]; null = each struck class's own
   chunk_size: 800                # collisions per job: 18 208 in 23 jobs
 

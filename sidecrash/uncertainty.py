@@ -14,9 +14,11 @@ acts on and a source or a stated reason. From it:
   a net of their own), so the convergence costs no extra collision (:func:`sensitivity_table`);
 * **risk bands**: a Latin hypercube of parameter draws (seeded), each simulated on a grid of
   impact conditions (striking and struck vehicle classes, masses and speeds, spanning the
-  default study's E_SI) and fitted with eq. 27 on its own (:func:`draw_fits`); the bands are the
-  pointwise 5/25/50/75/95 % quantiles of the fitted curves, drawn only over the E_SI that at
-  least :data:`BAND_COVERAGE` of the draws' data span (:func:`risk_bands`);
+  default study's E_SI) and fitted with eq. 27 on its own (:func:`draw_fits`: the collisions in
+  the fit interval and the nearest one outside each end, so that a draw's data straddle the
+  interval's ends); the bands are the pointwise 5/25/50/75/95 % quantiles of the fitted
+  curves, drawn only inside the fit interval and over the E_SI that at least
+  :data:`BAND_COVERAGE` of the draws' data span (:func:`risk_bands`);
 * **sufficiency of E_SI**: on the deterministic study, the eq.-27 GLM in E_SI alone against
   one with E_SI and the mass ratio m_A/m_B, by a quasi-likelihood F test (deviance change over
   the dispersion of the larger model) and the AIC (:func:`sufficiency_test`).
@@ -54,7 +56,7 @@ __all__ = [
     "UNCERTAINTY_DIR", "DEFAULT_UNCERTAINTY", "SENSITIVITY_OUTPUTS", "BAND_COVERAGE", "UncertainInput",
     "InputSet", "load_inputs", "salib_problem", "central_values", "apply_sample", "band_conditions", "design", "design_size",
     "run_design_chunk", "sensitivity_sizes",
-    "sobol_indices", "sensitivity_table", "fitted_targets", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
+    "sobol_indices", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
     "write_design", "write_design_chunk", "gather_runs", "write_analysis", "write_sufficiency",
 ]
 
@@ -408,11 +410,31 @@ def fitted_targets(fit: Mapping[str, Any], columns: Sequence[str]) -> list[tuple
     return out
 
 
+def draw_rows(group: pd.DataFrame, lo_kJ: float, hi_kJ: float) -> pd.DataFrame:
+    """The collisions of one draw that its eq.-27 fit takes: those with E_SI in [lo, hi] [kJ]
+    and the nearest one below lo and above hi where the draw has them.
+
+    The two outside points make the draw's data straddle the fit interval's ends, so that its
+    curve is drawn between data at the interval's ends too (the study's own points begin just
+    above lo: a draw's first point inside the interval is as often above the study's first);
+    the curve itself is shown only inside [lo, hi] (:func:`risk_bands`).
+    """
+    e = group[E_SI_kJ]
+    keep = (e >= lo_kJ) & (e <= hi_kJ)
+    below, above = e.loc[e < lo_kJ], e.loc[e > hi_kJ]
+    if not below.empty:
+        keep.loc[below.idxmax()] = True
+    if not above.empty:
+        keep.loc[above.idxmin()] = True
+    return group.loc[keep]
+
+
 def draw_fits(runs: pd.DataFrame, fit: Mapping[str, Any]) -> pd.DataFrame:
     """Eq.-27 fit of every draw's collisions (one row per draw, region and level).
 
-    Columns: ``draw``, ``region``, ``ais_level``, ``a``, ``b``, ``n``, ``E_SI_min_kJ``,
-    ``E_SI_max_kJ`` (the span of the draw's data in the fit interval).
+    A draw's fit takes the collisions of :func:`draw_rows`. Columns: ``draw``, ``region``,
+    ``ais_level``, ``a``, ``b``, ``n``, ``E_SI_min_kJ``, ``E_SI_max_kJ`` (the span of the data
+    fitted).
     """
     from .columns import STATUS_COLUMN, STATUS_OK
 
@@ -420,7 +442,7 @@ def draw_fits(runs: pd.DataFrame, fit: Mapping[str, Any]) -> pd.DataFrame:
     lo, hi = float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"])
     out = []
     for draw, group in rows.groupby("draw", sort=True):
-        inside = group.loc[(group[E_SI_kJ] >= lo) & (group[E_SI_kJ] <= hi)]
+        inside = draw_rows(group, lo, hi)
         for region, level in fitted_targets(fit, rows.columns):
             column = riskfit.risk_column(region, level)
             try:
@@ -434,13 +456,14 @@ def draw_fits(runs: pd.DataFrame, fit: Mapping[str, Any]) -> pd.DataFrame:
     return pd.DataFrame.from_records(out)
 
 
-def risk_bands(fits: pd.DataFrame, n_points: int = 61) -> pd.DataFrame:
+def risk_bands(fits: pd.DataFrame, n_points: int = 61, span_kJ: tuple[float, float] | None = None) -> pd.DataFrame:
     """Pointwise quantiles of the draws' fitted curves over the E_SI their data cover.
 
     The band of a (region, level) spans from the :data:`BAND_COVERAGE` quantile of the draws'
     lowest E_SI to the (1 - coverage) quantile of their highest E_SI: at every energy drawn, at
-    least that share of the draws has data on both sides. Columns: ``region``, ``ais_level``,
-    ``E_SI_kJ``, ``q05`` ... ``q95`` (the quantiles of :data:`BAND_QUANTILES`), ``n_draws``.
+    least that share of the draws has data on both sides. ``span_kJ`` (the fit interval [kJ])
+    clips it. Columns: ``region``, ``ais_level``, ``E_SI_kJ``, ``q05`` ... ``q95`` (the
+    quantiles of :data:`BAND_QUANTILES`), ``n_draws``.
     """
     out = []
     for (region, level), group in fits.groupby(["region", "ais_level"], sort=True):
@@ -449,6 +472,8 @@ def risk_bands(fits: pd.DataFrame, n_points: int = 61) -> pd.DataFrame:
             continue
         e_lo = float(np.quantile(g["E_SI_min_kJ"], BAND_COVERAGE))
         e_hi = float(np.quantile(g["E_SI_max_kJ"], 1.0 - BAND_COVERAGE))
+        if span_kJ is not None:
+            e_lo, e_hi = max(e_lo, float(span_kJ[0])), min(e_hi, float(span_kJ[1]))
         if not e_hi > e_lo:
             continue
         energy = np.linspace(e_lo, e_hi, n_points)
@@ -598,7 +623,7 @@ def write_analysis(runs_path: str | Path, config: Mapping[str, Any], fit: Mappin
     atomic_write_csv(sensitivity_path, sensitivity_table(runs, config))
     fits = draw_fits(runs, fit)
     atomic_write_csv(fits_path, fits)
-    atomic_write_csv(bands_path, risk_bands(fits))
+    atomic_write_csv(bands_path, risk_bands(fits, span_kJ=(float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"]))))
 
 
 def write_sufficiency(simulations_path: str | Path, fit: Mapping[str, Any], output: str | Path) -> Path:

@@ -217,6 +217,50 @@ def test_risk_bands_are_quantiles_over_the_common_span():
     assert ((bands["q05"] <= bands["q25"]) & (bands["q25"] <= bands["q50"]) & (bands["q75"] <= bands["q95"])).all()
 
 
+def test_risk_bands_are_clipped_to_the_fit_interval():
+    # SYNTHETIC fits: the draws' data reach below and above the interval; the band stays inside it.
+    draws = np.arange(11)
+    fits = pd.DataFrame({"draw": draws, "region": "torso", "ais_level": 3, "a": -2.0, "b": 0.03, "n": 10,
+                         "E_SI_min_kJ": 25.0 + 0.1 * draws, "E_SI_max_kJ": 360.0 + draws})
+    bands = uncertainty.risk_bands(fits, n_points=5, span_kJ=(30.0, 350.0))
+    assert bands["E_SI_kJ"].min() == 30.0 and bands["E_SI_kJ"].max() == 350.0
+    unclipped = uncertainty.risk_bands(fits, n_points=5)
+    assert unclipped["E_SI_kJ"].min() == pytest.approx(np.quantile(25.0 + 0.1 * draws, 0.9))
+
+
+def test_draw_rows_straddle_the_fit_interval():
+    # SYNTHETIC collisions of one draw: the fit takes those inside [30, 350] kJ and the nearest
+    # one outside each end, so that the draw's data reach past both ends.
+    e = np.array([10.0, 28.0, 29.5, 31.0, 100.0, 349.0, 352.0, 370.0])
+    group = pd.DataFrame({"E_SI_kJ": e, "P": np.linspace(0.0, 1.0, e.size)}, index=np.arange(e.size) + 40)
+    taken = uncertainty.draw_rows(group, 30.0, 350.0)
+    assert taken["E_SI_kJ"].tolist() == [29.5, 31.0, 100.0, 349.0, 352.0]
+    inside_only = group.loc[(group["E_SI_kJ"] > 29.6) & (group["E_SI_kJ"] < 351.0)]  # nothing outside
+    assert uncertainty.draw_rows(inside_only, 30.0, 350.0)["E_SI_kJ"].tolist() == [31.0, 100.0, 349.0]
+
+
+def test_committed_bands_cover_the_study_span():
+    """The committed default study: its uncertainty bands cover the E_SI of every collision the
+    study fits (issue 26: bands over the whole energy range of the default study)."""
+    from pathlib import Path
+
+    from sidecrash import studyconfig
+    from sidecrash.columns import STATUS_COLUMN, STATUS_OK
+
+    results = Path(__file__).resolve().parents[1] / "results" / "study"
+    bands_path, sims_path = results / "uncertainty" / "risk_bands.csv", results / "simulations.parquet"
+    if not (bands_path.is_file() and sims_path.is_file()):
+        pytest.skip("the default study's results are not here")
+    fit = studyconfig.apply_schema(studyconfig.read_config_files(
+        [Path(__file__).resolve().parents[1] / "config" / "config.yaml"]))["fit"]
+    sims = pd.read_parquet(sims_path, columns=["E_SI_kJ", STATUS_COLUMN])
+    e = sims.loc[sims[STATUS_COLUMN] == STATUS_OK, "E_SI_kJ"]
+    e = e.loc[(e >= fit["E_SI_min_kJ"]) & (e <= fit["E_SI_max_kJ"])]
+    bands = pd.read_csv(bands_path)
+    for (region, level), band in bands.groupby(["region", "ais_level"]):
+        assert band["E_SI_kJ"].min() <= e.min() and band["E_SI_kJ"].max() >= e.max(), (region, level)
+
+
 def _synthetic_study(depends_on_ratio: bool):
     # SYNTHETIC study table: risks from a logit in E_SI (and the mass ratio) with small noise.
     rng = np.random.default_rng(11)

@@ -605,7 +605,9 @@ properties:
               bottom of the default study's fit interval (small car into small car at 30 km/h) to its
               highest (van into van at 60 km/h, about 300 kJ) and cross light and heavy cars both
               ways (mass ratios 0.29-3.18); the speeds go on to 64 km/h so that 90 % of the
-              draws reach it (a band is drawn only where 90 % of the draws have data).
+              draws reach it (a band is drawn only where 90 % of the draws have data, and only
+              inside the fit interval; a draw's fit takes the nearest collision outside each
+              end of the interval as well).
             type: array
             minItems: 1
             maxItems: 100
