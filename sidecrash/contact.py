@@ -129,10 +129,12 @@ class SeriesTable:
     def build(cls, striking: Vehicle, struck: Vehicle) -> "SeriesTable":
         """Tabulate f(d) and c_A(d) by bisection on f_A(c_A) = f_B(d - c_A) (:meth:`tabulate`).
 
-        Tables are cached by the zones' characteristics, so a study that simulates many
-        collisions with one parameter set builds them once per process.
+        The rows (f and c_A) are cached by what the loading curves depend on
+        (:class:`_ByLoading`), so a study that simulates many collisions with one parameter set
+        builds them once per process, and cars that differ only in their recovery (elastic
+        fraction, limit, unloading exponent: numbers the table carries, not its rows) share them.
         """
-        return _cached_table(_ByCharacteristics(striking), _ByCharacteristics(struck))
+        return _cached_table(_ByLoading(striking), _ByLoading(struck), _recovery(striking), _recovery(struck))
 
     @classmethod
     def tabulate(cls, striking: Vehicle, struck: Vehicle) -> "SeriesTable":
@@ -418,34 +420,53 @@ def _zone_forces(striking: Vehicle, struck: Vehicle, engaged: list[float], eta: 
     return striking_force, struck_force
 
 
-#: Series tables kept per process (see :meth:`SeriesTable.build`) [-].
+#: Series-table rows kept per process (see :meth:`SeriesTable.build`) [-].
 TABLE_CACHE_SIZE = 32
 
 
-class _ByCharacteristics:
-    """A car compared and hashed by what its series tables depend on: the elastic fraction,
-    limit and unloading exponent and each zone's width, depth and eq.-10 coefficients (the cache
-    key of the tables)."""
+class _ByLoading:
+    """A car compared and hashed by what the rows of its series tables depend on: its heights,
+    barrier-face layers and ramp, load paths and each zone's width, depth and eq.-10
+    coefficients (the cache key of the rows). The recovery (elastic fraction, limit, unloading
+    exponent) is not in it: :meth:`SeriesTable.tabulate` hands it to the table as it is."""
 
     __slots__ = ("car", "key")
 
     def __init__(self, car: Vehicle):
         self.car = car
-        self.key = (car.elastic_fraction, car.elastic_limit_m, car.unloading_exponent, car.heights, car.face_layers,
-                    car.face_ramp_m, car.load_paths) + tuple(
+        self.key = (car.heights, car.face_layers, car.face_ramp_m, car.load_paths) + tuple(
             (z.width_m, z.depth_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2) for z in car.zones)
 
     def __hash__(self) -> int:
         return hash(self.key)
 
     def __eq__(self, other) -> bool:
-        return isinstance(other, _ByCharacteristics) and self.key == other.key
+        return isinstance(other, _ByLoading) and self.key == other.key
+
+
+def _recovery(car: Vehicle) -> tuple[float, float, float]:
+    """What a series table takes of a car beside its rows: its elastic fraction [-], elastic
+    limit [m] and unloading exponent [-]."""
+    return car.elastic_fraction, car.elastic_limit_m, car.unloading_exponent
 
 
 @functools.lru_cache(maxsize=TABLE_CACHE_SIZE)
-def _cached_table(striking: _ByCharacteristics, struck: _ByCharacteristics) -> SeriesTable:
-    """The series table of two cars, tabulated once per combination of characteristics."""
-    return SeriesTable.tabulate(striking.car, struck.car)
+def _cached_table(striking: _ByLoading, struck: _ByLoading, recovery_a: tuple[float, float, float],
+                  recovery_b: tuple[float, float, float]) -> SeriesTable:
+    """The series table of two cars: their shared rows (:func:`_cached_rows`) with each car's
+    recovery (:func:`_recovery`), one table object per combination."""
+    step, force, c_a = _cached_rows(striking, struck)
+    (eps_a, limit_a, n_a), (eps_b, limit_b, n_b) = recovery_a, recovery_b
+    return SeriesTable(step, force, c_a, eps_a, eps_b, limit_a, limit_b, n_a, n_b)
+
+
+@functools.lru_cache(maxsize=TABLE_CACHE_SIZE)
+def _cached_rows(striking: _ByLoading, struck: _ByLoading) -> tuple[float, np.ndarray, np.ndarray]:
+    """The series table's grid step [m], force [N/m] and c_A [m] rows of two cars, tabulated once
+    per combination of loading characteristics (shared by the tables built from them, which
+    only read them)."""
+    table = SeriesTable.tabulate(striking.car, struck.car)
+    return table.d_step_m, table.force_N_per_m, table.c_a_m
 
 
 @dataclass

@@ -109,6 +109,31 @@ def test_build_caches_the_compiled_table():
     assert np.array_equal(built.c_a_m, SeriesTable.tabulate(striking, struck).c_a_m)
 
 
+def test_cars_that_differ_only_in_recovery_share_the_rows():
+    # The rows solve the loading curves alone: another recovery (elastic fraction, limit,
+    # unloading exponent of either car) gives the same rows, shared, and its own recovery; a
+    # changed loading curve gives its own rows.
+    striking, struck = _cars("sedan-2001")
+    built = SeriesTable.build(striking, struck)
+    other = dataclasses.replace(struck, elastic_fraction=0.5 * struck.elastic_fraction,
+                                elastic_limit_m=2.0 * struck.elastic_limit_m,
+                                unloading_exponent=struck.unloading_exponent + 1.0)
+    softer = dataclasses.replace(striking, elastic_fraction=0.3)
+    for a, b in ((striking, other), (softer, struck)):
+        table = SeriesTable.build(a, b)
+        fresh = SeriesTable.tabulate(a, b)
+        assert table.force_N_per_m is built.force_N_per_m and table.c_a_m is built.c_a_m
+        assert np.array_equal(table.force_N_per_m, fresh.force_N_per_m) and np.array_equal(table.c_a_m, fresh.c_a_m)
+        assert (table.elastic_a, table.elastic_b, table.elastic_limit_a_m, table.elastic_limit_b_m,
+                table.unloading_exponent_a, table.unloading_exponent_b) == (
+                    fresh.elastic_a, fresh.elastic_b, fresh.elastic_limit_a_m, fresh.elastic_limit_b_m,
+                    fresh.unloading_exponent_a, fresh.unloading_exponent_b)
+    zones = list(struck.zones)
+    zones[3] = dataclasses.replace(zones[3], k3_N_per_m2=1.1 * zones[3].k3_N_per_m2)
+    stiffer = dataclasses.replace(struck, zones=tuple(zones))
+    assert SeriesTable.build(striking, stiffer).force_N_per_m is not built.force_N_per_m
+
+
 @pytest.mark.parametrize("params", ["sedan-2001", "fmvss214-mdb"])
 def test_compiled_table_equals_reference_for_scaled_stiffnesses(params):
     # Draws like the uncertainty study's (front and side stiffness factors, lognormal, sigma
