@@ -65,12 +65,15 @@ def atomic_write_json(path: str | os.PathLike, data: Mapping[str, Any]) -> Path:
     return atomic_write_text(path, text)
 
 
-def atomic_write_parquet(path: str | os.PathLike, frame, metadata: Mapping[str, str] | None = None) -> Path:
+def atomic_write_parquet(path: str | os.PathLike, frame, metadata: Mapping[str, str] | None = None,
+                         row_group_size: int | None = None) -> Path:
     """Write a pandas DataFrame to Parquet atomically, without the pandas index.
 
     Compression and writer settings are fixed so that equal frames give equal bytes.
     ``metadata`` (str keys and values, e.g. :func:`sidecrash.provenance.parquet_metadata`)
     becomes the file's key-value metadata; it must hold no time stamps to keep that property.
+    ``row_group_size`` (rows; None: pyarrow's default) lets a reader that filters on a column
+    read only the row groups it needs.
     """
     def _write(p: Path) -> None:
         import pyarrow as pa
@@ -79,7 +82,7 @@ def atomic_write_parquet(path: str | os.PathLike, frame, metadata: Mapping[str, 
         table = pa.Table.from_pandas(frame, preserve_index=False)
         # Drop the pandas metadata blob: it embeds library versions, not data.
         table = table.replace_schema_metadata(dict(sorted(metadata.items())) if metadata else None)
-        pq.write_table(table, p, compression="zstd", write_statistics=True)
+        pq.write_table(table, p, compression="zstd", write_statistics=True, row_group_size=row_group_size)
 
     return atomic_write(path, _write)
 

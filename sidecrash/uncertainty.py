@@ -57,7 +57,7 @@ __all__ = [
     "InputSet", "load_inputs", "salib_problem", "central_values", "apply_sample", "band_conditions", "design", "design_size",
     "run_design_chunk", "sensitivity_sizes",
     "sobol_indices", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
-    "write_design", "write_design_chunk", "gather_runs", "write_analysis", "write_sufficiency",
+    "write_design", "read_design_chunk", "write_design_chunk", "gather_runs", "write_analysis", "write_sufficiency",
 ]
 
 #: Folder of the bundled input-uncertainty files (their schema:
@@ -317,12 +317,17 @@ RUN_COLUMNS = (*SENSITIVITY_OUTPUTS, "P_torso_AIS4", "P_head_AIS2", "P_head_AIS4
 def run_design_chunk(frame: pd.DataFrame, chunk: int, chunk_size: int) -> pd.DataFrame:
     """Simulate rows ``chunk * chunk_size ...`` of a design (:func:`sidecrash.simulate_many`,
     in this process); a failing row is recorded with its error."""
-    from .batch import simulate_many
-    from .columns import ERROR_COLUMN, STATUS_COLUMN
-
     rows = frame.iloc[int(chunk) * int(chunk_size):(int(chunk) + 1) * int(chunk_size)]
     if rows.empty:
         raise InputError("chunk", chunk, f"a chunk of the {len(frame)}-row design ({chunk_size} rows each)")
+    return _simulate_rows(rows)
+
+
+def _simulate_rows(rows: pd.DataFrame) -> pd.DataFrame:
+    """The design rows simulated (:func:`run_design_chunk`)."""
+    from .batch import simulate_many
+    from .columns import ERROR_COLUMN, STATUS_COLUMN
+
     table = simulate_many([json.loads(text) for text in rows["scenario_json"]], processes=1)
     out = rows.drop(columns=["scenario_json"]).reset_index(drop=True)
     out[STATUS_COLUMN] = table[STATUS_COLUMN].to_numpy()
@@ -598,13 +603,35 @@ def sufficiency_test(simulations: pd.DataFrame, fit: Mapping[str, Any]) -> pd.Da
 
 
 def write_design(config: Mapping[str, Any], output: str | Path) -> Path:
-    """Write the design table (Parquet, atomically)."""
-    return atomic_write_parquet(output, design(config))
+    """Write the design table (Parquet, atomically), in row groups of the chunk size, so that a
+    chunk job reads its own rows alone (:func:`read_design_chunk`)."""
+    size = config.get("chunk_size", DEFAULT_UNCERTAINTY["chunk_size"])
+    return atomic_write_parquet(output, design(config), row_group_size=int(size))
+
+
+def read_design_chunk(design_path: str | Path, chunk: int, chunk_size: int) -> pd.DataFrame:
+    """Rows ``chunk * chunk_size ...`` of a design file (by its ``row`` column), read without the
+    rest: of a design written by :func:`write_design` only the chunk's row group is
+    decompressed (any row-group layout gives the same rows).
+
+    Raises
+    ------
+    InputError
+        A chunk past the design's end.
+    """
+    import pyarrow.parquet as pq
+
+    lo = int(chunk) * int(chunk_size)
+    rows = pd.read_parquet(design_path, filters=[("row", ">=", lo), ("row", "<", lo + int(chunk_size))])
+    if rows.empty:
+        n = pq.ParquetFile(design_path).metadata.num_rows
+        raise InputError("chunk", chunk, f"a chunk of the {n}-row design ({chunk_size} rows each)")
+    return rows
 
 
 def write_design_chunk(design_path: str | Path, chunk: int, chunk_size: int, output: str | Path) -> Path:
     """Simulate one chunk of the design and write its rows (Parquet, atomically)."""
-    return atomic_write_parquet(output, run_design_chunk(pd.read_parquet(design_path), chunk, chunk_size))
+    return atomic_write_parquet(output, _simulate_rows(read_design_chunk(design_path, chunk, chunk_size)))
 
 
 def gather_runs(design_path: str | Path, chunk_paths: Sequence[str | Path], output: str | Path) -> Path:

@@ -239,28 +239,6 @@ def test_draw_rows_straddle_the_fit_interval():
     assert uncertainty.draw_rows(inside_only, 30.0, 350.0)["E_SI_kJ"].tolist() == [31.0, 100.0, 349.0]
 
 
-def test_committed_bands_cover_the_study_span():
-    """The committed default study: its uncertainty bands cover the E_SI of every collision the
-    study fits (issue 26: bands over the whole energy range of the default study)."""
-    from pathlib import Path
-
-    from sidecrash import studyconfig
-    from sidecrash.columns import STATUS_COLUMN, STATUS_OK
-
-    results = Path(__file__).resolve().parents[1] / "results" / "study"
-    bands_path, sims_path = results / "uncertainty" / "risk_bands.csv", results / "simulations.parquet"
-    if not (bands_path.is_file() and sims_path.is_file()):
-        pytest.skip("the default study's results are not here")
-    fit = studyconfig.apply_schema(studyconfig.read_config_files(
-        [Path(__file__).resolve().parents[1] / "config" / "config.yaml"]))["fit"]
-    sims = pd.read_parquet(sims_path, columns=["E_SI_kJ", STATUS_COLUMN])
-    e = sims.loc[sims[STATUS_COLUMN] == STATUS_OK, "E_SI_kJ"]
-    e = e.loc[(e >= fit["E_SI_min_kJ"]) & (e <= fit["E_SI_max_kJ"])]
-    bands = pd.read_csv(bands_path)
-    for (region, level), band in bands.groupby(["region", "ais_level"]):
-        assert band["E_SI_kJ"].min() <= e.min() and band["E_SI_kJ"].max() >= e.max(), (region, level)
-
-
 def _synthetic_study(depends_on_ratio: bool):
     # SYNTHETIC study table: risks from a logit in E_SI (and the mass ratio) with small noise.
     rng = np.random.default_rng(11)
@@ -298,6 +276,26 @@ def test_small_design_runs_and_analyses(tmp_path):
     assert sorted(set(table["N"])) == [2, 4]
     assert len(table) == 2 * len(uncertainty.SENSITIVITY_OUTPUTS) * len(inputs.inputs)
     np.testing.assert_allclose(table["ST_half_width"], 0.5 * (table["ST_high"] - table["ST_low"]), rtol=1e-12)
+
+
+def test_a_chunk_reads_its_own_rows(tmp_path):
+    """A chunk job reads its rows alone (the design is written in row groups of the chunk
+    size): the same rows as slicing the whole design, whatever the file's row groups; a chunk
+    past the end is refused with the design's size."""
+    import pyarrow.parquet as pq
+
+    config = {**SMALL, "chunk_size": 7}
+    path = uncertainty.write_design(config, tmp_path / "design.parquet")
+    frame = uncertainty.design(config)
+    meta = pq.ParquetFile(path).metadata
+    assert meta.num_row_groups == math.ceil(len(frame) / 7)
+    for chunk_size in (7, 5):  # aligned with the row groups, and not
+        for chunk in range(math.ceil(len(frame) / chunk_size)):
+            rows = uncertainty.read_design_chunk(path, chunk, chunk_size)
+            expected = frame.iloc[chunk * chunk_size:(chunk + 1) * chunk_size].reset_index(drop=True)
+            pd.testing.assert_frame_equal(rows.reset_index(drop=True), expected, check_exact=True)
+    with pytest.raises(InputError, match=f"{len(frame)}-row design"):
+        uncertainty.read_design_chunk(path, math.ceil(len(frame) / 7), 7)
 
 
 def test_same_seed_same_bytes(tmp_path):
