@@ -34,6 +34,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -233,9 +234,12 @@ class _Template:
     """One impact condition's scenario as a mapping, with the places every input acts on.
 
     :meth:`text` writes the canonical JSON of the scenario of one sample: the values are set
-    or scaled from the template's own (the base), in place, then dumped; the result equals
-    ``apply_sample`` (tested) without copying and validating the parameter set per sample.
-    The scenario of the central sample is validated once, when the template is made.
+    or scaled from the template's own (the base); the result equals ``apply_sample`` (tested)
+    without copying and validating the parameter set per sample. The scenario of the central
+    sample is validated once, when the template is made. The JSON is dumped once too, with a
+    mark at every place, and a sample's text is that text with its numbers at the marks: the
+    bytes of dumping the patched scenario (:meth:`dumped_text`, tested), in a small part of
+    the time.
     """
 
     def __init__(self, params: Mapping[str, Any], condition: Mapping[str, Any], inputs: InputSet):
@@ -261,13 +265,52 @@ class _Template:
                 places.extend((c, k, float(c[k])) for c, k in found)
             self.places.append(places)
         self.modes = [i.mode for i in inputs.inputs]
+        self._segments, self._holes = self._marked_text()
+
+    def _marked_text(self) -> tuple[list[str], list[tuple[int, float]]]:
+        """The scenario's JSON split at the places: its segments and, per mark between two, the
+        input and base value that fill it. A place given twice keeps its last input (as
+        :meth:`dumped_text` does); the scenario is left as it was."""
+        marks: dict[str, tuple[int, float]] = {}
+        saved = []
+        for i, places in enumerate(self.places):
+            for container, key, base in places:
+                mark = f"\x00place{len(saved)}\x00"  # the schemas refuse NUL in any text
+                saved.append((container, key, container[key]))
+                container[key] = mark
+                marks[json.dumps(mark)] = (i, base)
+        text = json.dumps(self.data, sort_keys=True, separators=(",", ":"))
+        for container, key, old in reversed(saved):
+            container[key] = old
+        segments, holes, start = [], [], 0
+        if marks:
+            for found in re.finditer("|".join(re.escape(m) for m in marks), text):
+                segments.append(text[start:found.start()])
+                holes.append(marks[found.group()])
+                start = found.end()
+        segments.append(text[start:])
+        return segments, holes
 
     def text(self, values: Sequence[float]) -> str:
         """Canonical JSON of the scenario of one sample (one value per input)."""
+        parts = [self._segments[0]]
+        for (i, base), segment in zip(self._holes, self._segments[1:]):
+            value = float(values[i])
+            parts.append(_json_float(base * value if self.modes[i] == "scale" else value))
+            parts.append(segment)
+        return "".join(parts)
+
+    def dumped_text(self, values: Sequence[float]) -> str:
+        """:meth:`text` by setting the values in the scenario and dumping it (the reference)."""
         for places, mode, value in zip(self.places, self.modes, values):
             for container, key, base in places:
                 container[key] = base * float(value) if mode == "scale" else float(value)
         return json.dumps(self.data, sort_keys=True, separators=(",", ":"))
+
+
+def _json_float(x: float) -> str:
+    """A float as :func:`json.dumps` writes it (its repr; NaN and the infinities by name)."""
+    return repr(x) if math.isfinite(x) else json.dumps(x)
 
 
 def design(config: Mapping[str, Any]) -> pd.DataFrame:

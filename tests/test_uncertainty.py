@@ -180,6 +180,26 @@ def test_design_rows_are_the_scenarios_of_apply_sample():
     assert last["params"]["vehicles"]["struck"]["mass_kg"] == load_parameter_set("small-car")["vehicles"]["struck"]["mass_kg"]
 
 
+def test_template_text_is_the_dumped_scenario_byte_for_byte():
+    """A template's text (its JSON dumped once with marks, the numbers put in per sample) is the
+    JSON of the patched scenario dumped whole, byte for byte, for random samples, the sensitivity
+    condition and a class pair; an input given the same place twice keeps the last one."""
+    inputs = uncertainty.load_inputs(SMALL["inputs"])
+    params = load_parameter_set(inputs.params)
+    rng = np.random.default_rng(26)
+    conditions = [{"striking.speed_kmh": 48.0},
+                  {"striking.params": "van-3500", "struck.params": "small-car", "striking.speed_kmh": 31.25}]
+    central = np.array(uncertainty.central_values(inputs))
+    for condition in conditions:
+        template = uncertainty._Template(params, condition, inputs)
+        for values in [central, *(central * rng.uniform(0.5, 1.5, central.size) for _ in range(5))]:
+            assert template.text(values) == template.dumped_text(values)
+        assert json.loads(template.text(central)) == json.loads(template.dumped_text(central))
+    twice = uncertainty.InputSet(name="twice", params=inputs.params, inputs=(inputs.inputs[0], inputs.inputs[0]))
+    template = uncertainty._Template(params, conditions[0], twice)
+    assert template.text([1.5, 0.5]) == template.dumped_text([1.5, 0.5])
+
+
 def test_default_bands_reach_the_default_study_extremes():
     """The default bands' grid holds the default study's lowest- and highest-energy collisions
     (the smallest striking class at its lowest mass into the smallest struck class at the lowest
@@ -396,8 +416,8 @@ def test_bad_bands_file_is_one_clear_error(tmp_path, capsys):
 
 def test_default_band_grid_has_a_point_just_above_the_fit_interval():
     """The default bands' dense low speeds (config/config.yaml) give a draw at the central input
-    values a collision within 1 kJ above the fit's lowest E_SI, so that the bands' lower end
-    (the 90 % quantile of the draws' first fitted point) lies near the study's."""
+    values a collision within 1 kJ above the fit's lowest E_SI and one below it, so that a
+    draw's data straddle the fit interval's lower end (uncertainty.draw_rows)."""
     from sidecrash.batch import simulate_many
     from sidecrash.studyconfig import load_study_config
 
