@@ -95,8 +95,8 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
   inputs: sedan-2001             # distributions with sources: bundled name (sidecrash/data/uncertainty/) or YAML file
   seed: 20261216                 # seed of the Sobol and Latin-hypercube designs
   sensitivity:                   # Sobol indices at fixed impact conditions
-    n_base: 512                  #   Saltelli base sample N (power of 2): N (D + 2) = 13 312 collisions for 24 inputs
-    nested_n_base: [128, 256]    #   the indices also at these N, from the first N (D + 2) collisions (convergence)
+    n_base: 1024                 #   Saltelli base sample N (power of 2): N (D + 2) = 26 624 collisions for 24 inputs
+    nested_n_base: [128, 256, 512]  #   the indices also at these N, from the first N (D + 2) collisions (convergence)
     condition: {striking.speed_kmh: 48.0}  # impact conditions (scenario keys): the paper's example
     bootstrap: 200               #   bootstrap resamples of the index intervals
     confidence_level: 0.95       #   level of the intervals [-]
@@ -112,9 +112,9 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
     striking_speed_kmh: [25.0, 26.25, 27.5, 28.75, 30.0, 31.25, 32.5, 33.75, 35.0, 36.25, 37.5, 38.75, 40.0, 45.0, 52.5, 60.0, 64.0]
                                  #   speeds [km/h]: 1.25 km/h apart below 40 so that every draw has points within
                                  #   about 1.5 kJ either side of the fit's lower end (30 kJ; a draw's fit takes the
-                                 #   nearest point outside each end), and 64 so that 90 % reach the study's top (305 kJ)
+                                 #   nearest point below it), and 64 so that 90 % reach the study's top (305 kJ)
     struck_mass_kg: [null]       #   struck-car masses [kg]; null = each struck class's own
-  chunk_size: 800                # collisions per job: 18 208 in 23 jobs
+  chunk_size: 800                # collisions per job: 31 520 in 40 jobs
 
 cluster:                         # estimates for cluster runs (profiles/slurm); results never depend on them
   scenario_cpu_s: 1.0            # CPU time of one collision at 300 RK4 steps [s] (measured 0.58 s idle, 0.95 s loaded)

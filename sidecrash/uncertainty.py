@@ -15,8 +15,8 @@ acts on and a source or a stated reason. From it:
 * **risk bands**: a Latin hypercube of parameter draws (seeded), each simulated on a grid of
   impact conditions (striking and struck vehicle classes, masses and speeds, spanning the
   default study's E_SI) and fitted with eq. 27 on its own (:func:`draw_fits`: the collisions in
-  the fit interval and the nearest one outside each end, so that a draw's data straddle the
-  interval's ends); the bands are the pointwise 5/25/50/75/95 % quantiles of the fitted
+  the fit interval and the nearest one below it, so that a draw's data straddle the
+  interval's lower end); the bands are the pointwise 5/25/50/75/95 % quantiles of the fitted
   curves, drawn only inside the fit interval and over the E_SI that at least
   :data:`BAND_COVERAGE` of the draws' data span (:func:`risk_bands`);
 * **sufficiency of E_SI**: on the deterministic study, the eq.-27 GLM in E_SI alone against
@@ -460,20 +460,21 @@ def fitted_targets(fit: Mapping[str, Any], columns: Sequence[str]) -> list[tuple
 
 def draw_rows(group: pd.DataFrame, lo_kJ: float, hi_kJ: float) -> pd.DataFrame:
     """The collisions of one draw that its eq.-27 fit takes: those with E_SI in [lo, hi] [kJ]
-    and the nearest one below lo and above hi where the draw has them.
+    and the nearest one below lo, where the draw has one.
 
-    The two outside points make the draw's data straddle the fit interval's ends, so that its
-    curve is drawn between data at the interval's ends too (the study's own points begin just
-    above lo: a draw's first point inside the interval is as often above the study's first);
-    the curve itself is shown only inside [lo, hi] (:func:`risk_bands`).
+    The point below makes the draw's data straddle the fit interval's lower end, where the
+    study's own points begin (its lowest just above lo; a draw's first point inside the interval
+    is as often above it), so that the band reaches lo between data; the curve is shown only
+    inside [lo, hi] (:func:`risk_bands`). There is none above hi: the draws' data run past the
+    study's highest E_SI inside the interval, and a point beyond hi (at 355-370 kJ on the
+    default grid) would move the top of the head curves, which E_SI alone does not fit well, by
+    up to a quarter (measured; the point below moves no band by more than 0.003).
     """
     e = group[E_SI_kJ]
     keep = (e >= lo_kJ) & (e <= hi_kJ)
-    below, above = e.loc[e < lo_kJ], e.loc[e > hi_kJ]
+    below = e.loc[e < lo_kJ]
     if not below.empty:
         keep.loc[below.idxmax()] = True
-    if not above.empty:
-        keep.loc[above.idxmin()] = True
     return group.loc[keep]
 
 

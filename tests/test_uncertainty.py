@@ -248,14 +248,14 @@ def test_risk_bands_are_clipped_to_the_fit_interval():
     assert unclipped["E_SI_kJ"].min() == pytest.approx(np.quantile(25.0 + 0.1 * draws, 0.9))
 
 
-def test_draw_rows_straddle_the_fit_interval():
+def test_draw_rows_straddle_the_fit_intervals_lower_end():
     # SYNTHETIC collisions of one draw: the fit takes those inside [30, 350] kJ and the nearest
-    # one outside each end, so that the draw's data reach past both ends.
+    # one below, so that the draw's data reach past the lower end; none above the upper.
     e = np.array([10.0, 28.0, 29.5, 31.0, 100.0, 349.0, 352.0, 370.0])
     group = pd.DataFrame({"E_SI_kJ": e, "P": np.linspace(0.0, 1.0, e.size)}, index=np.arange(e.size) + 40)
     taken = uncertainty.draw_rows(group, 30.0, 350.0)
-    assert taken["E_SI_kJ"].tolist() == [29.5, 31.0, 100.0, 349.0, 352.0]
-    inside_only = group.loc[(group["E_SI_kJ"] > 29.6) & (group["E_SI_kJ"] < 351.0)]  # nothing outside
+    assert taken["E_SI_kJ"].tolist() == [29.5, 31.0, 100.0, 349.0]
+    inside_only = group.loc[(group["E_SI_kJ"] > 29.6) & (group["E_SI_kJ"] < 351.0)]  # nothing below
     assert uncertainty.draw_rows(inside_only, 30.0, 350.0)["E_SI_kJ"].tolist() == [31.0, 100.0, 349.0]
 
 

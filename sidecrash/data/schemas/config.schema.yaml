@@ -606,8 +606,8 @@ properties:
               highest (van into van at 60 km/h, about 300 kJ) and cross light and heavy cars both
               ways (mass ratios 0.29-3.18); the speeds go on to 64 km/h so that 90 % of the
               draws reach it (a band is drawn only where 90 % of the draws have data, and only
-              inside the fit interval; a draw's fit takes the nearest collision outside each
-              end of the interval as well).
+              inside the fit interval; a draw's fit takes the nearest collision below the
+              interval as well).
             type: array
             minItems: 1
             maxItems: 100
