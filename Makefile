@@ -37,7 +37,7 @@ study: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml --rerun-incomplete
 	$(call report)
 
-# The uncertainty and sensitivity study (18 208 collisions; timings in the README) on the default
+# The uncertainty and sensitivity study (31 520 collisions; timings in the README) on the default
 # study's results, then the report with both.
 uncertainty: study
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml --rerun-incomplete uncertainty

@@ -494,7 +494,8 @@ COLUMN_GROUPS: dict[str, dict[str, str]] = {
         "draw": "parameter draw", "region": "body region", "ais_level": "AIS level",
         "a": "eq.-27 intercept of the draw's fit [-]", "b": "eq.-27 slope of the draw's fit [1/kJ]",
         "n": "scenarios of the draw fitted",
-        "E_SI_min_kJ": "lowest E_SI of the draw's scenarios", "E_SI_max_kJ": "highest E_SI of the draw's scenarios",
+        "E_SI_min_kJ": "lowest E_SI of the draw's fitted scenarios (the nearest one below the fit interval where there is one)",
+        "E_SI_max_kJ": "highest E_SI of the draw's fitted scenarios",
     },
     "risk bands": {
         "region": "body region", "ais_level": "AIS level", E_SI_kJ: "side impact energy",

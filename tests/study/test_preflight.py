@@ -53,7 +53,7 @@ def test_an_unknown_uncertainty_input_set_is_named_under_uncertainty():
 def test_each_shipped_config_passes_on_top_of_the_default_as_the_workflow_reads_it(name):
     # `snakemake --configfile config/<name>` extends config/config.yaml (the Snakefile's
     # configfile): keys the file leaves out keep the default config's values, so a default
-    # that grows (N = 512 with nested 128 and 256) must still suit every shipped config.
+    # that grows (N = 1024 with nested 128, 256 and 512) must still suit every shipped config.
     config = studyconfig.load_study_config([ROOT / "config" / "config.yaml", ROOT / "config" / name])
     checked = preflight.check_config(config, cwd=ROOT)
     assert len(checked.grid) > 0

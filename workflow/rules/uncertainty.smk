@@ -1,5 +1,5 @@
 # Uncertainty and sensitivity (sidecrash.uncertainty): `snakemake --cores all uncertainty`.
-# Not part of the default target: 18 208 collisions with the default config (README, Uncertainty and sensitivity).
+# Not part of the default target: 31 520 collisions with the default config (README, Uncertainty and sensitivity).
 
 
 rule uncertainty_design:

@@ -552,12 +552,14 @@ properties:
           n_base:
             description: >
               Saltelli base sample N (a power of 2, at most 65536); the design has N (D + 2)
-              collisions for D inputs. At 512 the total-index intervals of the default study
-              are narrow enough to rank the inputs (README, Uncertainty and sensitivity).
+              collisions for D inputs. At 1024 the total-index 95 % intervals of the default
+              study are +-0.05 or narrower for E_SI, W_DB, rib deflection and the torso and
+              pelvis risks, +-0.07 for HIC36 and the abdomen and joint risks, +-0.12 for the
+              head risk (README, Uncertainty and sensitivity).
             type: integer
             minimum: 2
             maximum: 65536
-            default: 512
+            default: 1024
           nested_n_base:
             description: >
               Smaller base sample sizes at which the indices are also given (column N of
@@ -567,7 +569,7 @@ properties:
             type: array
             maxItems: 16
             items: {type: integer, minimum: 2, maximum: 32768}
-            default: [128, 256]
+            default: [128, 256, 512]
           condition:
             description: Impact conditions (dotted scenario keys) of the sensitivity collisions.
             type: object
