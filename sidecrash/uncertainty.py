@@ -267,10 +267,11 @@ class _Template:
         self.modes = [i.mode for i in inputs.inputs]
         self._segments, self._holes = self._marked_text()
 
-    def _marked_text(self) -> tuple[list[str], list[tuple[int, float]]]:
+    def _marked_text(self) -> tuple[list[str] | None, list[tuple[int, float]]]:
         """The scenario's JSON split at the places: its segments and, per mark between two, the
         input and base value that fill it. A place given twice keeps its last input (as
-        :meth:`dumped_text` does); the scenario is left as it was."""
+        :meth:`dumped_text` does); the scenario is left as it was. Segments None: a mark
+        occurs twice (its text was in the data), and :meth:`text` dumps each sample instead."""
         marks: dict[str, tuple[int, float]] = {}
         saved = []
         for i, places in enumerate(self.places):
@@ -282,9 +283,12 @@ class _Template:
         text = json.dumps(self.data, sort_keys=True, separators=(",", ":"))
         for container, key, old in reversed(saved):
             container[key] = old
-        segments, holes, start = [], [], 0
+        segments, holes, start, seen = [], [], 0, set()
         if marks:
             for found in re.finditer("|".join(re.escape(m) for m in marks), text):
+                if found.group() in seen:  # a mark's text in the data itself: dump per sample
+                    return None, []
+                seen.add(found.group())
                 segments.append(text[start:found.start()])
                 holes.append(marks[found.group()])
                 start = found.end()
@@ -293,6 +297,8 @@ class _Template:
 
     def text(self, values: Sequence[float]) -> str:
         """Canonical JSON of the scenario of one sample (one value per input)."""
+        if self._segments is None:
+            return self.dumped_text(values)
         parts = [self._segments[0]]
         for (i, base), segment in zip(self._holes, self._segments[1:]):
             value = float(values[i])

@@ -198,6 +198,12 @@ def test_template_text_is_the_dumped_scenario_byte_for_byte():
     twice = uncertainty.InputSet(name="twice", params=inputs.params, inputs=(inputs.inputs[0], inputs.inputs[0]))
     template = uncertainty._Template(params, conditions[0], twice)
     assert template.text([1.5, 0.5]) == template.dumped_text([1.5, 0.5])
+    # A text in the data that reads like a mark: the template dumps each sample instead.
+    template = uncertainty._Template(params, conditions[0], inputs)
+    template.data["params"]["description"] = "\x00place0\x00"
+    template._segments, template._holes = template._marked_text()
+    assert template._segments is None
+    assert template.text(central) == template.dumped_text(central)
 
 
 def test_default_bands_reach_the_default_study_extremes():
