@@ -54,6 +54,7 @@ validation:                      # validation table of the parameter set (docs/c
 
 plots:                           # figure output
   dpi: 100                       # PNG resolution [dots per inch]
+  animation_frames: 12           # frames of the example's animated GIF (the default 48 costs CI about 5 s)
   reference_points: literature_reference_points  # cited literature marks in Figs. 18-19; null = none
 
 side_tests:                      # standard side tests beside published figures (sidecrash.sidetests)

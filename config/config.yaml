@@ -82,6 +82,7 @@ validation:                      # validation table of the parameter set (docs/c
 
 plots:                           # figure output
   dpi: 150                       # PNG resolution [dots per inch]
+  animation_frames: 48           # frames of the example's animated GIF
   reference_points: literature_reference_points  # cited marks (refs. [22], [28]; not measurements); null = none
 
 side_tests:                      # standard side tests beside published figures (sidecrash.sidetests)

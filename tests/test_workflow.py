@@ -257,7 +257,8 @@ def test_animation_frames_and_size(clean_run):
     with Image.open(gif) as image:
         assert image.format == "GIF" and image.is_animated
         assert MIN_ANIMATION_FRAMES <= image.n_frames <= MAX_ANIMATION_FRAMES
-        assert image.n_frames == animation.DEFAULT_FRAMES
+        ci = yaml.safe_load((clean_run / "config" / "ci.yaml").read_text())
+        assert image.n_frames == ci["plots"]["animation_frames"]  # the config's, not the default
         assert image.size == tuple(round(animation.DEFAULT_DPI * x) for x in animation.SIZE_ANIMATION)
     page = (clean_run / "reports" / "ci" / "tables" / "example_animation.html").read_text()
     assert "data:image/gif;base64," in page

@@ -62,3 +62,11 @@ def test_frames_written_once_are_the_pillow_writers_frames(default_result, tmp_p
             b.seek(k)
             assert a.info.get("duration") == b.info.get("duration") == 200
             assert ImageChops.difference(a.convert("RGB"), b.convert("RGB")).getbbox() is None, k
+
+
+def test_config_default_frames_are_the_librarys():
+    """The workflow's default frame count (the config schema's plots.animation_frames) is the
+    library's DEFAULT_FRAMES: one number, stated twice, kept equal."""
+    from sidecrash.studyconfig import section_defaults
+
+    assert section_defaults("plots")["animation_frames"] == animation.DEFAULT_FRAMES

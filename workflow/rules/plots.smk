@@ -230,6 +230,7 @@ rule animate_example:
     params:
         code=CODE,  # the package's code identity: an edit of sidecrash reruns the job
         caption=caption_text("example_animation"),
+        frames=config["plots"]["animation_frames"],
     log:
         result("logs/animate_example.log"),
     threads: 1

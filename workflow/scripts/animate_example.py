@@ -12,4 +12,5 @@ animation.write_example_animation(
     gif_path=snakemake.output.gif,
     html_path=snakemake.output.page,
     caption=snakemake.params.caption,
+    frames=snakemake.params.frames,
 )

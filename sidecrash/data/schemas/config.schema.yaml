@@ -469,6 +469,15 @@ properties:
         minimum: 30
         maximum: 600
         default: 150
+      animation_frames:
+        description: >
+          Frames of the example collision's animated GIF (evenly spaced from the start to a
+          little after the contact; sidecrash.plotting.animation.DEFAULT_FRAMES, tested). Each
+          frame costs about 0.13 s of CPU to draw and write.
+        type: integer
+        minimum: 2
+        maximum: 600
+        default: 48
       reference_points:
         description: >
           Cited literature reference marks in Figs. 18-19 (values the paper quotes from other
