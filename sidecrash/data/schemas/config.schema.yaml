@@ -473,7 +473,8 @@ properties:
         description: >
           Frames of the example collision's animated GIF (evenly spaced from the start to a
           little after the contact; sidecrash.plotting.animation.DEFAULT_FRAMES, tested). Each
-          frame costs about 0.13 s of CPU to draw and write.
+          frame costs about 0.2 s of CPU to draw and write (48 frames 9.2 s, 12 frames 2.3 s,
+          2026-12-24).
         type: integer
         minimum: 2
         maximum: 600
