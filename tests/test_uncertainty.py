@@ -129,12 +129,12 @@ def test_sobol_indices_of_the_ishigami_function_converge_as_n_grows():
 
 def test_nested_designs_are_the_designs_of_smaller_n():
     """SALib's Saltelli rows go base point by base point, so the first n (D + 2) rows of the design
-    at N are the design at n with the same seed: the N = 128 and 256 indices of the study come
-    from its N = 512 collisions."""
+    at N are the design at n with the same seed: the N = 128, 256 and 512 indices of the study
+    come from its N = 1024 collisions."""
     from SALib.sample import sobol
 
-    big = sobol.sample(ISHIGAMI, 512, calc_second_order=False, seed=11)
-    for n in (128, 256):
+    big = sobol.sample(ISHIGAMI, 1024, calc_second_order=False, seed=11)
+    for n in (128, 256, 512):
         small = sobol.sample(ISHIGAMI, n, calc_second_order=False, seed=11)
         np.testing.assert_array_equal(small, big[:n * (ISHIGAMI["num_vars"] + 2)])
     assert uncertainty.sensitivity_sizes({"n_base": 512, "nested_n_base": [256, 128]}) == [128, 256, 512]
