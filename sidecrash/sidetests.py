@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 
 from .columns import E_SI_kJ
-from .units import G_ACCEL_m_s2
+from .units import G_ACCEL_m_s2, KMH_TO_M_S
 from .atomic import atomic_write_csv
 from .errors import InputError
 from .params import load_parameter_set
@@ -36,8 +36,8 @@ from .simulation import simulate
 from . import schema
 from .yamlio import read_yaml_file
 
-__all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "load_published", "model_quantities",
-           "side_test_comparison", "write_side_test_comparison"]
+__all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "accelerometer_crush", "accelerometer_crush_of",
+           "load_published", "model_quantities", "side_test_comparison", "write_side_test_comparison"]
 
 #: The bundled published figures.
 PUBLISHED_FILE = Path(__file__).resolve().parent / "data" / "sidetests" / "published.yaml"
@@ -54,6 +54,8 @@ QUANTITIES = {
     "delta_v_B_kmh": ("km/h", "struck car's Delta-V at separation"),
     "t_max_crush_ms": ("ms", "time of the largest mutual crush (approach of the two CGs across the struck side; t_END is its first stationary point)"),
     "dynamic_crush_mm": ("mm", "largest approach of the two CGs across the struck side"),
+    "t_max_crush_accel_ms": ("ms", "time of maximum crush as the tests' figure was derived: the barrier's and the struck car's CG accelerations integrated from the barrier's travel speed (accelerometer_crush)"),
+    "dynamic_crush_accel_mm": ("mm", "dynamic crush as the tests' figure was derived (accelerometer_crush)"),
     "static_crush_mm": ("mm", "residual crush (dynamic less elastic recovery) of the compartment zones (B3-B5), largest"),
     "max_crush_cm": ("cm", "residual crush of the compartment zones (B3-B5), largest"),
     "b_pillar_to_seat_centreline_cm": ("cm", "residual B-pillar crush less the side-to-seat-centreline distance"),
@@ -108,6 +110,9 @@ def model_quantities(result, params: Mapping[str, Any] | None = None) -> dict[st
         "b_pillar_to_seat_centreline_cm": 1e2 * (s["residual_crush_B4_m"] - (half_width - seat)),
         "restitution": s["restitution"],
     }
+    derived = accelerometer_crush_of(result)
+    out["t_max_crush_accel_ms"] = derived["t_max_crush_ms"]
+    out["dynamic_crush_accel_mm"] = derived["dynamic_crush_mm"]
     for key in (E_SI_kJ, "HIC36", "rib_deflection_mm", "P_head_AIS3", "P_torso_AIS3", "P_joint_AIS4"):
         out[key] = float(s.get(key, np.nan))
     out.update(struck_lateral_kinematics(result))
@@ -158,6 +163,112 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
             "peak_delta_v_m_s": peak, "t_half_delta_v_ms": 1e3 * _first_crossing_s(t, v, 0.5 * peak),
             "v50_over_peak": float(np.interp(EXCHANGE_END_S, t, v) / peak) if peak > 0 else float("nan"),
             "t_separation_ms": 1e3 * float(t_sep)}
+
+
+#: Low-pass cut-off of the accelerations in the tests' crush derivation (fourth-order Butterworth,
+#: forward and backward) [Hz].
+ACCEL_CUTOFF_HZ = 100.0
+#: Window [s] in which that derivation seeks the end of the closing phase.
+ACCEL_WINDOW_S = (0.005, 0.200)
+#: Without a zero of the closing speed, its minimum counts only when below this share of v0 [-].
+ACCEL_MINIMUM_SHARE = 0.1
+#: Zero acceleration put before the first contact, as a test record has its pre-impact part [s].
+ACCEL_PRE_IMPACT_S = 0.05
+
+
+def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_s2: np.ndarray, v0_m_s: float,
+                        cutoff_hz: float | None = ACCEL_CUTOFF_HZ,
+                        window_s: tuple[float, float] = ACCEL_WINDOW_S) -> dict[str, float]:
+    """Time and depth of the largest crush of a side MDB test as derived from two CG accelerometers.
+
+    The derivation by which the five NCAP tests' published times of maximum crush (59-92 ms) and
+    dynamic crushes (488-554 mm) were obtained from NHTSA's signals (key crashvlm,
+    ``src/crashvlm/data/sensors.py``, function ``side_mdb``, read, not copied): the barrier's
+    acceleration along its own axis and the struck car's lateral acceleration in its own axes are
+    low-pass filtered and integrated; the barrier starts at the test's recorded speed v0; the
+    closing speed is w(t) = v_barrier(t) - v_struck(t). The end of the closing phase t_c is the
+    first zero of w after ``window_s[0]`` (interpolated), or else, when w stays positive, the time
+    of its minimum within the window if that is at most :data:`ACCEL_MINIMUM_SHARE` v0; the
+    dynamic crush is the integral of w from 0 to t_c.
+
+    The recorded speed of a crabbed barrier is its travel speed, while its axis carries only
+    v0 cos(crab) of it: the derived closing speed exceeds the true one by v0 (1 - cos crab)
+    (1.87 m/s for the NCAP MDB), so t_c is not the time of the largest crush but the time at
+    which the CGs open at that speed (or open fastest), and the crush grows by that speed times
+    t_c. This function applies the derivation as it was applied to the tests, so that the
+    model is compared like with like.
+
+    Parameters
+    ----------
+    t_s : array
+        Times from first contact [s], equally spaced.
+    a_barrier_m_s2 : array
+        The barrier's acceleration along its own axis, positive forward [m/s^2].
+    a_struck_m_s2 : array
+        The struck car's lateral acceleration in its own axes, positive away from the barrier
+        [m/s^2].
+    v0_m_s : float
+        The barrier's recorded speed [m/s].
+    cutoff_hz : float or None
+        Low-pass cut-off [Hz] (None: unfiltered); the filter runs over a record with
+        :data:`ACCEL_PRE_IMPACT_S` of zero acceleration before first contact.
+    window_s : (float, float)
+        Where the end of the closing phase is sought [s]; it ends at the record's end if that
+        comes first.
+
+    Returns
+    -------
+    dict
+        ``t_max_crush_ms`` [ms] and ``dynamic_crush_mm`` [mm] (NaN when the closing speed stays
+        above the share), ``rule`` (1: zero of w, 2: minimum of w, 0: neither) and
+        ``closing_min_m_s``, the least w in the window [m/s].
+    """
+    t = np.asarray(t_s, dtype=float)
+    a_b = np.asarray(a_barrier_m_s2, dtype=float)
+    a_s = np.asarray(a_struck_m_s2, dtype=float)
+    if cutoff_hz is not None:
+        from scipy.signal import butter, filtfilt  # here, not at import
+
+        dt = float(t[1] - t[0])
+        n_pre = int(round(ACCEL_PRE_IMPACT_S / dt))
+        num, den = butter(4, cutoff_hz / (0.5 / dt))
+        a_b = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_b]))[n_pre:]
+        a_s = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_s]))[n_pre:]
+    steps = np.diff(t)
+
+    def integral(a):
+        return np.concatenate([[0.0], np.cumsum(0.5 * (a[1:] + a[:-1]) * steps)])
+
+    w = v0_m_s + integral(a_b) - integral(a_s)
+    inside = (t > window_s[0]) & (t <= window_s[1])
+    crossing = np.flatnonzero(inside & (w <= 0.0))
+    least = float(np.min(w[inside])) if inside.any() else float("nan")
+    if crossing.size:
+        i = int(crossing[0])
+        t_c = float(t[i - 1] + (t[i] - t[i - 1]) * w[i - 1] / (w[i - 1] - w[i])) if w[i - 1] != w[i] else float(t[i])
+        rule = 1.0
+    elif inside.any() and least <= ACCEL_MINIMUM_SHARE * v0_m_s:
+        t_c = float(t[inside][int(np.argmin(w[inside]))])
+        rule = 2.0
+    else:
+        return {"t_max_crush_ms": float("nan"), "dynamic_crush_mm": float("nan"), "rule": 0.0,
+                "closing_min_m_s": least}
+    before = t < t_c
+    t_in = np.concatenate([t[before], [t_c]])
+    w_in = np.concatenate([w[before], [float(np.interp(t_c, t, w))]])
+    crush = float(np.sum(0.5 * (w_in[1:] + w_in[:-1]) * np.diff(t_in)))
+    return {"t_max_crush_ms": 1e3 * t_c, "dynamic_crush_mm": 1e3 * crush, "rule": rule, "closing_min_m_s": least}
+
+
+def accelerometer_crush_of(result) -> dict[str, float]:
+    """:func:`accelerometer_crush` of a simulation: the striking body's longitudinal CG acceleration,
+    the struck car's lateral CG acceleration (both in their own axes) and the striking speed of
+    the scenario (a barrier's travel speed)."""
+    ts = result.timeseries
+    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    return accelerometer_crush(ts["t_s"].to_numpy(), ts["a_long_A_m_s2"].to_numpy(),
+                               -side * ts["a_lat_B_m_s2"].to_numpy(),
+                               float(result.scenario["striking"]["speed_kmh"]) * KMH_TO_M_S)
 
 
 def _with_face_factor(scenario: Scenario, factor: float) -> Scenario:
@@ -217,13 +328,16 @@ def side_test_comparison(tests: Sequence[Mapping[str, Any]], published: Mapping[
             ref = figures.get(quantity, {})
             value = base[quantity]
             spread = max(abs(low[quantity] - value), abs(high[quantity] - value))
-            pct = 100.0 * spread / abs(value) if value != 0 else (0.0 if spread == 0 else math.inf)
+            if any(math.isnan(x) for x in (value, low[quantity], high[quantity])):
+                pct = math.nan  # a variant without the quantity (a derivation that finds no end)
+            else:
+                pct = 100.0 * spread / abs(value) if value != 0 else (0.0 if spread == 0 else math.inf)
             lo, hi = float(ref.get("low", np.nan)), float(ref.get("high", np.nan))
             within = float(lo <= value <= hi) if not (np.isnan(lo) or np.isnan(hi) or np.isnan(value)) else np.nan
             rows.append({
                 "test": name, "quantity": quantity, "unit": unit, "model": value,
                 "model_face_half": low[quantity], "model_face_double": high[quantity],
-                "face_sensitivity_pct": pct, "stand_in_sensitive": bool(stand_in and pct > FACE_SENSITIVE_PCT),
+                "face_sensitivity_pct": pct, "stand_in_sensitive": bool(stand_in and not pct <= FACE_SENSITIVE_PCT),
                 "published_low": lo, "published_high": hi, "published_mean": float(ref.get("mean", np.nan)),
                 "within_range": within,
                 "source": ref.get("source", "no published figure at hand"),

@@ -69,10 +69,15 @@ def test_comparison_table(comparison):
             continue
         assert r["within_range"] == float(ref["low"] <= r["model"] <= ref["high"])
         assert r["source"] == ref["source"]
+        stand_in = r["test"] == "iihs-side"
+        if math.isnan(r["model_face_half"]) or math.isnan(r["model_face_double"]):
+            # A variant in which the quantity has no value: no sensitivity, and a stand-in's
+            # quantity cannot be shown independent of it.
+            assert math.isnan(r["face_sensitivity_pct"]) and r["stand_in_sensitive"] == stand_in
+            continue
         spread = max(abs(r["model_face_half"] - r["model"]), abs(r["model_face_double"] - r["model"]))
         assert r["face_sensitivity_pct"] == pytest.approx(100 * spread / abs(r["model"]), rel=1e-12)
         # The NCAP barrier has its published honeycomb face: no quantity depends on a stand-in.
-        stand_in = r["test"] == "iihs-side"
         assert r["stand_in_sensitive"] == (stand_in and r["face_sensitivity_pct"] > sidetests.FACE_SENSITIVE_PCT)
 
 
@@ -111,6 +116,66 @@ def test_lateral_kinematics_of_a_synthetic_pulse():
     # Before 10 ms the rate is largest at 10 ms: pi V / (2 T) sin(pi 10 / 40).
     assert k["first_peak_g"] == pytest.approx(np.pi * v_peak / (2 * big_t) * np.sin(np.pi / 4) / 9.80665, rel=1e-3)
     assert k["t_separation_ms"] == pytest.approx(150.0)
+
+
+def test_accelerometer_crush_of_constant_pulses_in_closed_form():
+    """SYNTHETIC: a barrier decelerating at A and a car accelerating at C from first contact close
+    at w(t) = v0 - (A + C) t: the derivation's closing phase ends at v0 / (A + C) and its crush is
+    v0^2 / (2 (A + C)) (unfiltered; interpolated zero and trapezoids are exact on a line)."""
+    t = np.linspace(0.0, 0.15, 301)
+    v0, big_a, big_c = 15.0, 150.0, 120.0
+    k = sidetests.accelerometer_crush(t, np.full_like(t, -big_a), np.full_like(t, big_c), v0, cutoff_hz=None)
+    assert k["rule"] == 1.0
+    assert k["t_max_crush_ms"] == pytest.approx(1e3 * v0 / (big_a + big_c), rel=1e-12)
+    assert k["dynamic_crush_mm"] == pytest.approx(1e3 * v0 ** 2 / (2 * (big_a + big_c)), rel=1e-12)
+
+
+def test_accelerometer_crush_takes_the_least_closing_speed_when_it_stays_positive():
+    """SYNTHETIC: w(t) = v0 - A t until T, then rising (the barrier's rate turns from -A to
+    +B > A at the sample T): without a zero the end is the minimum at T, provided
+    w(T) <= 0.1 v0; above that share there is no end (NaN)."""
+    t = np.linspace(0.0, 0.2, 401)
+    v0, big_t, rise = 17.2, 0.06, 400.0
+    for w_min, ends in ((1.0, True), (2.0, False)):
+        big_a = (v0 - w_min) / big_t
+        a_barrier = np.where(t <= big_t + 1e-12, -big_a, rise)  # the struck car stays at rest
+        k = sidetests.accelerometer_crush(t, a_barrier, np.zeros_like(t), v0, cutoff_hz=None)
+        assert k["closing_min_m_s"] == pytest.approx(w_min, rel=1e-9)
+        if ends:
+            assert k["rule"] == 2.0 and k["t_max_crush_ms"] == pytest.approx(1e3 * big_t, abs=1e-9)
+            assert k["dynamic_crush_mm"] == pytest.approx(1e3 * (v0 + w_min) / 2 * big_t, rel=1e-9)
+        else:
+            assert k["rule"] == 0.0 and math.isnan(k["t_max_crush_ms"]) and math.isnan(k["dynamic_crush_mm"])
+
+
+def test_accelerometer_crush_filter_keeps_a_slow_pulse():
+    """SYNTHETIC: a half-sine pulse of 60 ms (its energy far below the 100 Hz cut-off) keeps its
+    closing-phase end within 0.5 ms and its crush within 1 % through the filter."""
+    t = np.linspace(0.0, 0.2, 401)
+    pulse = np.where(t < 0.06, np.sin(np.pi * t / 0.06), 0.0)
+    args = (t, -180.0 * pulse, 150.0 * pulse, 12.0)
+    raw = sidetests.accelerometer_crush(*args, cutoff_hz=None)
+    filtered = sidetests.accelerometer_crush(*args)
+    assert raw["rule"] == filtered["rule"] == 1.0
+    assert filtered["t_max_crush_ms"] == pytest.approx(raw["t_max_crush_ms"], abs=0.5)
+    assert filtered["dynamic_crush_mm"] == pytest.approx(raw["dynamic_crush_mm"], rel=0.01)
+
+
+def test_accelerometer_crush_without_crab_finds_the_largest_crush():
+    """The NCAP scenario with the crab set to 0: the barrier's travel speed is its axis speed, so
+    the derivation finds the model's own largest mutual crush (within 1.5 ms and 3 %: body-axis
+    accelerations of yawing bodies integrate to their velocities only to first order in the yaw).
+    With the crab of 27 degrees it ends later and deeper, by about v0 (1 - cos 27 deg) t."""
+    scenario = sidecrash.Scenario.from_yaml(TESTS[0]["scenario"])
+    straight = sidetests.model_quantities(sidecrash.simulate(scenario, striking__crab_angle_deg=0.0,
+                                                             occupant__enabled=False))
+    assert straight["t_max_crush_accel_ms"] == pytest.approx(straight["t_max_crush_ms"], abs=1.5)
+    assert straight["dynamic_crush_accel_mm"] == pytest.approx(straight["dynamic_crush_mm"], rel=0.03)
+    crabbed = sidetests.model_quantities(sidecrash.simulate(scenario, occupant__enabled=False))
+    offset_m_s = 62.0 * KMH_TO_M_S * (1 - math.cos(math.radians(27.0)))
+    assert crabbed["t_max_crush_accel_ms"] > crabbed["t_max_crush_ms"]
+    assert (crabbed["dynamic_crush_accel_mm"] - crabbed["dynamic_crush_mm"]
+            >= 1e3 * offset_m_s * 1e-3 * crabbed["t_max_crush_ms"])
 
 
 def test_unknown_test_name():

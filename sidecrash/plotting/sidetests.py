@@ -45,8 +45,8 @@ def plot_side_tests(comparison: pd.DataFrame, path: str | Path | None, dpi: int 
         ax.barh(0, hi - lo, left=lo, height=0.5, color="0.8", label="published range")
         if np.isfinite(r["published_mean"]):
             ax.plot([r["published_mean"]] * 2, [-0.25, 0.25], color="0.3", lw=1.5, label="published mean")
-        err = [[r["model"] - min(r["model_face_half"], r["model_face_double"], r["model"])],
-               [max(r["model_face_half"], r["model_face_double"], r["model"]) - r["model"]]]
+        shown = [x for x in (r["model"], r["model_face_half"], r["model_face_double"]) if np.isfinite(x)]
+        err = [[r["model"] - min(shown)], [max(shown) - r["model"]]]  # a variant without a value: no bar end
         face = "none" if r["stand_in_sensitive"] else "C3"
         ax.errorbar(r["model"], 0, xerr=err, fmt="o", color="C3", mfc=face, capsize=4,
                     label="model (bar: barrier face x0.5 / x2)")
@@ -54,6 +54,9 @@ def plot_side_tests(comparison: pd.DataFrame, path: str | Path | None, dpi: int 
         ax.set_yticks([])
         flag = "in range" if r["within_range"] == 1.0 else "out of range"
         sens = ", depends on the stand-in face" if r["stand_in_sensitive"] else ""
+        missing = [name for name, x in (("x0.5", r["model_face_half"]), ("x2", r["model_face_double"])) if not np.isfinite(x)]
+        if missing and np.isfinite(r["model"]):
+            sens += f" (no value with the face {' / '.join(missing)})"
         ax.set_title(f"{r['test']}: {r['quantity']} [{r['unit']}] - {flag}{sens}", fontsize=9, loc="left")
         ax.grid(axis="x", alpha=0.3)
     axes[0, 0].legend(fontsize=7, loc="upper right", ncols=3, bbox_to_anchor=(1.0, 1.9))

@@ -32,6 +32,19 @@ def test_side_test_figure_draws_every_quantity_with_a_range(tmp_path):
     sidetests.plt.close(fig)
 
 
+def test_side_test_figure_bars_only_the_face_variants_with_a_value():
+    """SYNTHETIC: a quantity without a value for the half-strength face (a derivation that finds no
+    end) is barred to the other variant alone, and its title says which variant has none."""
+    table = _comparison()
+    table.loc[0, "model_face_half"] = np.nan
+    fig = sidetests.plot_side_tests(table, None)
+    ax = fig.axes[0]
+    assert "(no value with the face x0.5)" in ax.get_title(loc="left")
+    bar = [c for c in ax.collections if c.get_segments()][0].get_segments()[0]
+    assert sorted(x for x, _ in bar) == pytest.approx([25.0, 26.0])
+    sidetests.plt.close(fig)
+
+
 def test_side_test_figure_without_a_published_range():
     with pytest.raises(InputError, match="side_test_comparison"):
         sidetests.plot_side_tests(_comparison().iloc[2:], None)

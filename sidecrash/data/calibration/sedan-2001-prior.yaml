@@ -134,8 +134,11 @@ provenance:
   vehicles.struck.elastic_fraction: >-
     estimated, to be calibrated: the recovery ratio e / c_max of the side. In five NCAP side tests
     the car's static crush is 144-221 mm (key crashvlm) while the mutual dynamic crush is
-    488-554 mm, of which the barrier face keeps 152-179 mm at the bumper (key rubble-camry): the
-    car's own dynamic crush of about 330-390 mm recovers by about 40 %
+    at least 363-406 mm (the published 488-554 mm less the 1.87 m/s by which their derivation
+    overstates the crabbed barrier's closing speed, times its end time of 59-92 ms:
+    sidecrash.sidetests.accelerometer_crush), of which the barrier face keeps 152-179 mm at the
+    bumper (key rubble-camry): the car's own dynamic crush of at least 185-250 mm recovers by a
+    few tens of per cent
   vehicles.struck.unloading_exponent: >-
     estimated, to be calibrated: the side's spring-back is large in displacement but returns
     little energy (restitution about 0.1 at medium and high speeds, Howard et al. 1993, key

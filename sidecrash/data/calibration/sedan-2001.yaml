@@ -285,9 +285,9 @@ targets:
     weight: 0.3
     required: false
     stage: structure
-  - name: ncap_t_max_crush_ms
-    description: "time of the largest mutual crush (t_END), NCAP MDB"
-    source: "five NCAP MDB tests, 59.4-91.9 ms (key crashvlm); target 55-95 ms (issue 20)"
+  - name: ncap_t_max_crush_accel_ms
+    description: "time of maximum crush as the tests' figure was derived (sidecrash.sidetests.accelerometer_crush: CG accelerations integrated from the barrier's travel speed), NCAP MDB"
+    source: "five NCAP MDB tests, 59.4-91.9 ms, derived by a third party from NHTSA's CG accelerometers (key crashvlm); the model's value by the same derivation; target 55-95 ms (issue 20)"
     range: [55.0, 95.0]
     weight: 0.0
     required: false

@@ -257,13 +257,19 @@ provenance:
     as a beam on an elastic foundation (Hetenyi 1946, key Hetenyi1946) for a sill of EI about 3e5 N m^2 (a 100 x 60 x 1.5 mm steel box, E = 210 GPa) on a foundation of the side''s stiffness k of the order
     of 1e6 to 5e6 N/m^2: 0.4-0.7 m, for a door beam 0.8-2.1 m; 0.4 m (initial value of the calibration, which fits it))'
   vehicles.struck.elastic_fraction: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 1, sedan-2001.yaml): side_recovery_ratio = 0.592674 (prior: estimated, to be calibrated: the recovery ratio
-    e / c_max of the side. In five NCAP side tests the car''s static crush is 144-221 mm (key crashvlm) while the mutual dynamic crush is 488-554 mm, of which the barrier face keeps 152-179 mm at the bumper
-    (key rubble-camry): the car''s own dynamic crush of about 330-390 mm recovers by about 40 %)'
+    e / c_max of the side. In five NCAP side tests the car''s static crush is 144-221 mm (key crashvlm) while the mutual dynamic crush is at least 363-406 mm (the published 488-554 mm less the 1.87 m/s
+    by which their derivation overstates the crabbed barrier''s closing speed, times its end time of 59-92 ms: sidecrash.sidetests.accelerometer_crush), of which the barrier face keeps 152-179 mm at the
+    bumper (key rubble-camry): the car''s own dynamic crush of at least 185-250 mm recovers by a few tens of per cent)'
   vehicles.struck.unloading_exponent: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 1, sedan-2001.yaml): side_unloading_exponent = 5.58002 (prior: estimated, to be calibrated: the side''s spring-back
     is large in displacement but returns little energy (restitution about 0.1 at medium and high speeds, Howard et al. 1993, key Howard1993; no rebound of the NCAP barrier by 150 ms, key rubble-camry);
     an exponent n returns f_max e / (n + 1): with a recovery ratio 0.4 and n = 200, 1/201 of it)'
+  vehicles.struck.elastic_limit_m: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 1, sedan-2001.yaml): side_elastic_limit_m = 0.0670141 (prior: estimated, to be calibrated: the largest elastic
+    recovery e_max of a side zone, so that the returned share of the work falls with the crush and the restitution with the closing speed (Monson and Germane 1999, key MonsonGermane1999); no side figures
+    were found; bounds from the elastic crush of Campbell''s linear model for sedan fronts, A / B = 79.4 kN/m / 1126 kN/m^2 = 70 mm (keys Campbell1974, Rubble-crashref), and the frontal barrier test''s
+    difference of dynamic and residual crush, about 0.16 m (docs/calibration.md, spec comment))'
   vehicles.striking.elastic_limit_m: 'estimated: largest elastic recovery of a zone, 4 mm, so that the restitution falls with the crush and so with the closing speed, as crash tests show (Monson and Germane
-    1999, SAE 1999-01-0097), toward the about 0.1 of medium- and high-speed collisions (Howard et al. 1993); gave 0.17 at 30 km/h and 0.14 at 60 km/h in the example geometry on the v2 sets; with the bounded side recovery of the current set 0.195 and 0.185 (docs/calibration.md)'
+    1999, SAE 1999-01-0097), toward the about 0.1 of medium- and high-speed collisions (Howard et al. 1993); gave 0.17 at 30 km/h and 0.14 at 60 km/h in the example geometry on the v2 sets; with the bounded
+    side recovery of the current set 0.195 and 0.185 (docs/calibration.md)'
   vehicles.struck.compartment_zones: 'model choice: the zones lining the passenger compartment (front door B3, B-pillar B4, rear door B5), whose crush is the intrusion'
   vehicles.striking.zones: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 1, sedan-2001.yaml): five strips 0.9 m deep across the front, linear f(c) = kappa_front factor c with the spec''s factors;
     kappa_door_N_per_m2 = 112293, rear_door_ratio = 3.65774, pillar_ratio = 21.1643, progression_depth_m = 2, kappa_front_N_per_m2 = 1.66923e+06, sill_collapse_N_per_m = 280000, door_beam_collapse_N_per_m
@@ -307,5 +313,4 @@ provenance:
   dummy.links.pubic_symphysis: 'estimated: pubic symphysis, 50 kN/m, 250 N s/m: a fifth of the near-side pelvis load (with sacroiliac), as the iliac and acetabular path carries most of it'
   dummy.links.sacroiliac: estimated, sacroiliac and acetabular path of the near-side pelvis to the rest, 200 kN/m, 1000 N s/m
   dummy.links.lumbar: estimated, lumbar spine in lateral shear, 50 kN/m, 500 N s/m
-  vehicles.struck.elastic_limit_m: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 1, sedan-2001.yaml): side_elastic_limit_m = 0.0670141 (prior: estimated, to be calibrated: the largest elastic recovery e_max of a side zone, so that the returned share of the work falls with the crush and the restitution with the closing speed (Monson and Germane 1999, key MonsonGermane1999); no side figures were found; bounds from the elastic crush of Campbell''s linear model for sedan fronts, A / B = 79.4 kN/m / 1126 kN/m^2 = 70 mm (keys Campbell1974, Rubble-crashref), and the frontal barrier test''s difference of dynamic and residual crush, about 0.16 m (docs/calibration.md, spec comment))'
   dummy.links.thorax_padding.k_N_per_m: 'fitted by `sidecrash calibrate --spec sedan-2001` (stage 2, sedan-2001.yaml): torso_door_stiffness_N_per_m = 22893.7'

@@ -5,16 +5,16 @@ tests:
   fmvss214-mdb:
     description: US NCAP / FMVSS 214 side MDB tests (1368 kg barrier, 62 km/h, crabbed 27 degrees)
     quantities:
-      t_max_crush_ms:
+      t_max_crush_accel_ms:
         low: 59.4
         high: 91.9
-        source: "NHTSA NCAP side MDB tests 15006, 14049, 10972, 8980, 9995 (Honda Accord Hybrid, Honda Civic, Mazda3, Cadillac ATS, Audi A4), time of maximum crush derived by a third party from NHTSA's CG accelerometers: GitHub Faheem8585/crashvlm, reports/physics/kinematics.csv, commit 8dc3c29fb4cae30c24f5c34bba8bf57334f8fcd9 (no licence stated; a cited cross-check)"
-        note: "the tests' counterpart of t_END"
-      dynamic_crush_mm:
+        source: "NHTSA NCAP side MDB tests 15006, 14049, 10972, 8980, 9995 (Honda Accord Hybrid, Honda Civic, Mazda3, Cadillac ATS, Audi A4), time of maximum crush derived by a third party from NHTSA's CG accelerometers: GitHub Faheem8585/crashvlm, reports/physics/kinematics.csv, commit 8dc3c29fb4cae30c24f5c34bba8bf57334f8fcd9 (no licence stated; a cited cross-check); derivation in src/crashvlm/data/sensors.py (side_mdb)"
+        note: "derived from the barrier's axis and the car's lateral CG accelerations, integrated from the barrier's recorded (travel) speed: the crabbed barrier's axis carries v0 cos 27 deg of it, so the figure is the time at which the CGs open at v0 (1 - cos 27 deg) = 1.87 m/s (tests 15006 8980 10972: zero of the derived closing speed) or open fastest (tests 14049 9995: its minimum), not the time of the largest crush; the model's value is derived the same way"
+      dynamic_crush_accel_mm:
         low: 487.8
         high: 554.0
-        source: "same five NCAP MDB tests, dynamic crush integrated by the same third party from the barrier's and the car's CG accelerometers (crashvlm kinematics.csv)"
-        note: "mutual crush of barrier and car: compared with the model's largest approach of the two CGs across the struck side"
+        source: "same five NCAP MDB tests, dynamic crush integrated by the same third party from the barrier's and the car's CG accelerometers (crashvlm kinematics.csv and sensors.py)"
+        note: "the derived closing speed integrated to that time: the barrier's face and the car's side together, plus 1.87 m/s times that time (the travel speed taken for the axis speed); the model's value is derived the same way"
       static_crush_mm:
         low: 144.0
         high: 221.0
