@@ -37,7 +37,7 @@ from . import schema
 from .yamlio import read_yaml_file
 
 __all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "accelerometer_crush", "accelerometer_crush_of",
-           "load_published", "model_quantities", "side_test_comparison", "write_side_test_comparison"]
+           "filtered_as_recorded", "load_published", "model_quantities", "side_test_comparison", "write_side_test_comparison"]
 
 #: The bundled published figures.
 PUBLISHED_FILE = Path(__file__).resolve().parent / "data" / "sidetests" / "published.yaml"
@@ -62,6 +62,8 @@ QUANTITIES = {
     "restitution": ("-", "restitution along the contact normal (NaN: no separation)"),
     "first_peak_g": ("g", "first peak of the struck car's lateral CG acceleration, before 10 ms"),
     "t_first_peak_ms": ("ms", "time of that first peak"),
+    "first_peak_cfc60_g": ("g", "first peak of the struck car's lateral CG acceleration before 10 ms, filtered CFC 60 as the tests' figure was"),
+    "t_first_peak_cfc60_ms": ("ms", "time of that filtered first peak"),
     "t_half_delta_v_ms": ("ms", "time at which the struck car's lateral CG velocity reaches half its peak"),
     "v50_over_peak": ("-", "struck car's lateral CG velocity at 50 ms over its peak"),
     "peak_delta_v_m_s": ("m/s", "peak lateral Delta-V of the struck car's CG"),
@@ -125,6 +127,35 @@ FIRST_PEAK_WINDOW_S = 0.010
 #: Time [s] at which the lateral velocity is compared with its peak (the test's exchange is
 #: "essentially over" by 50 ms).
 EXCHANGE_END_S = 0.050
+#: Filter class of the published NCAP pulse figures: the tests' sensor numbers are "CFC 60,
+#: integrated from contact" (key rubble-camry, camry-side-comparison.md section 3) [-].
+TEST_PULSE_CFC = 60
+#: Zero acceleration put before first contact when a model pulse is filtered, as a test record
+#: has its pre-impact part (NHTSA's films and records start 50 ms before contact) [s].
+PRE_IMPACT_S = 0.05
+
+
+def filtered_as_recorded(t_s: np.ndarray, x: np.ndarray, cfc_class: int) -> np.ndarray:
+    """A model channel filtered (SAE J211 CFC, :func:`sidecrash.signals.cfc_filter`) as a test
+    record is: with :data:`PRE_IMPACT_S` of zeros before first contact, which are cut off again.
+
+    Parameters
+    ----------
+    t_s : array
+        Times from first contact [s], equally spaced.
+    x : array
+        The channel [any unit].
+    cfc_class : int
+        Channel frequency class [-].
+    """
+    from .signals import cfc_filter
+
+    t = np.asarray(t_s, dtype=float)
+    dt = float(t[1] - t[0])
+    n_pre = int(round(PRE_IMPACT_S / dt))
+    before = t[0] - dt * np.arange(n_pre, 0, -1)
+    return cfc_filter(np.concatenate([before, t]), np.concatenate([np.zeros(n_pre), np.asarray(x, float)]),
+                      cfc_class)[n_pre:]
 
 
 def _first_crossing_s(t_s: np.ndarray, v: np.ndarray, level: float) -> float:
@@ -145,6 +176,8 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
     -------
     dict
         ``first_peak_g`` (largest a before :data:`FIRST_PEAK_WINDOW_S`), ``t_first_peak_ms``,
+        ``first_peak_cfc60_g`` and ``t_first_peak_cfc60_ms`` (the same of a filtered CFC 60 as
+        the tests' figures, :func:`filtered_as_recorded`),
         ``peak_delta_v_m_s`` (largest v), ``t_half_delta_v_ms`` (first time v reaches half of
         that), ``v50_over_peak`` (v at :data:`EXCHANGE_END_S` over the peak) and
         ``t_separation_ms`` (the separation, or the end of the run when the cars still touch).
@@ -157,9 +190,12 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
     a = np.gradient(v, t) / G_ACCEL_m_s2
     early = t <= FIRST_PEAK_WINDOW_S
     i_peak = int(np.argmax(a[early]))
+    a_test = filtered_as_recorded(t, a, TEST_PULSE_CFC)
+    i_test = int(np.argmax(a_test[early]))
     peak = float(v.max())
     t_sep = s["t_sep_s"] if s["separated"] else s["t_final_s"]
     return {"first_peak_g": float(a[early][i_peak]), "t_first_peak_ms": 1e3 * float(t[early][i_peak]),
+            "first_peak_cfc60_g": float(a_test[early][i_test]), "t_first_peak_cfc60_ms": 1e3 * float(t[early][i_test]),
             "peak_delta_v_m_s": peak, "t_half_delta_v_ms": 1e3 * _first_crossing_s(t, v, 0.5 * peak),
             "v50_over_peak": float(np.interp(EXCHANGE_END_S, t, v) / peak) if peak > 0 else float("nan"),
             "t_separation_ms": 1e3 * float(t_sep)}
@@ -172,10 +208,6 @@ ACCEL_CUTOFF_HZ = 100.0
 ACCEL_WINDOW_S = (0.005, 0.200)
 #: Without a zero of the closing speed, its minimum counts only when below this share of v0 [-].
 ACCEL_MINIMUM_SHARE = 0.1
-#: Zero acceleration put before the first contact, as a test record has its pre-impact part [s].
-ACCEL_PRE_IMPACT_S = 0.05
-
-
 def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_s2: np.ndarray, v0_m_s: float,
                         cutoff_hz: float | None = ACCEL_CUTOFF_HZ,
                         window_s: tuple[float, float] = ACCEL_WINDOW_S) -> dict[str, float]:
@@ -211,7 +243,7 @@ def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_
         The barrier's recorded speed [m/s].
     cutoff_hz : float or None
         Low-pass cut-off [Hz] (None: unfiltered); the filter runs over a record with
-        :data:`ACCEL_PRE_IMPACT_S` of zero acceleration before first contact.
+        :data:`PRE_IMPACT_S` of zero acceleration before first contact.
     window_s : (float, float)
         Where the end of the closing phase is sought [s]; it ends at the record's end if that
         comes first.
@@ -230,7 +262,7 @@ def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_
         from scipy.signal import butter, filtfilt  # here, not at import
 
         dt = float(t[1] - t[0])
-        n_pre = int(round(ACCEL_PRE_IMPACT_S / dt))
+        n_pre = int(round(PRE_IMPACT_S / dt))
         num, den = butter(4, cutoff_hz / (0.5 / dt))
         a_b = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_b]))[n_pre:]
         a_s = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_s]))[n_pre:]

@@ -115,6 +115,10 @@ def test_lateral_kinematics_of_a_synthetic_pulse():
     assert k["v50_over_peak"] == pytest.approx(1.0)
     # Before 10 ms the rate is largest at 10 ms: pi V / (2 T) sin(pi 10 / 40).
     assert k["first_peak_g"] == pytest.approx(np.pi * v_peak / (2 * big_t) * np.sin(np.pi / 4) / 9.80665, rel=1e-3)
+    # A 12.5 Hz pulse passes the CFC 60 filter (about -3 dB at 100 Hz) unchanged to 1 %, but for
+    # its start: the record begins at rest, the filter sees the kink at first contact.
+    assert k["first_peak_cfc60_g"] == pytest.approx(k["first_peak_g"], rel=0.01)
+    assert k["t_first_peak_cfc60_ms"] == pytest.approx(10.0, abs=0.05)
     assert k["t_separation_ms"] == pytest.approx(150.0)
 
 
@@ -176,6 +180,17 @@ def test_accelerometer_crush_without_crab_finds_the_largest_crush():
     assert crabbed["t_max_crush_accel_ms"] > crabbed["t_max_crush_ms"]
     assert (crabbed["dynamic_crush_accel_mm"] - crabbed["dynamic_crush_mm"]
             >= 1e3 * offset_m_s * 1e-3 * crabbed["t_max_crush_ms"])
+
+
+def test_filtered_as_recorded_smooths_a_spike_and_keeps_its_area():
+    """SYNTHETIC: a 1 ms rectangular spike of 30 g on a 15 g plateau, filtered CFC 60 (F_H 100 Hz,
+    a response time of several ms): the spike's top falls below 30 g and spreads, while the
+    integral (the Delta-V) is kept to 0.5 % (the filter has unit gain at DC)."""
+    t = np.arange(0.0, 0.1, 5e-5)
+    a = np.where(t < 0.002, 0.0, 15.0) + np.where((t >= 0.002) & (t < 0.003), 15.0, 0.0)
+    f = sidetests.filtered_as_recorded(t, a, 60)
+    assert f.max() < 25.0 and f.max() > 15.0
+    assert np.trapezoid(f, t) == pytest.approx(np.trapezoid(a, t), rel=0.005)
 
 
 def test_unknown_test_name():

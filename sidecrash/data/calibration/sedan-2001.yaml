@@ -263,6 +263,13 @@ targets:
     weight: 3.0
     required: false
     stage: structure
+  - name: ncap_first_peak_cfc60_g
+    description: "first peak of the struck car's lateral CG acceleration before 10 ms, filtered CFC 60 as the tests' figures are, NCAP MDB"
+    source: "NHTSA tests 7517 / 8560: 31.8 / 35.6 g at 6.1 / 7.4 ms, CFC 60 (key rubble-camry); target: at least 20 g before 10 ms (issue 20). Reported, not fitted: the fitted target above is the unfiltered rate (docs/calibration.md)"
+    range: [20.0, .inf]
+    weight: 0.0
+    required: false
+    stage: structure
   - name: ncap_t_half_delta_v_ms
     description: "time at which the struck car reaches half its peak lateral Delta-V, NCAP MDB"
     source: "NHTSA tests 7517 / 8560: half of the final change by 21-22 ms (key rubble-camry); target 19-25 ms"

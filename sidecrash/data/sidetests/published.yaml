@@ -20,12 +20,12 @@ tests:
         high: 221.0
         source: "same five NCAP MDB tests, static crush from NHTSA's API (as listed in crashvlm kinematics.csv)"
         note: "the car's permanent crush: compared with the model's permanent crush of the compartment zones (B3-B5)"
-      first_peak_g:
+      first_peak_cfc60_g:
         low: 31.8
         high: 35.6
-        source: "NHTSA NCAP side MDB tests 7517 (2012 Toyota Camry) and 8560 (2014.5 Camry), struck car's CG as derived by a third party from NHTSA's accelerometers: GitHub Glavin001/rubble, engine/docs/crash-reference/camry-side-comparison.md (docs/references.md, key rubble-camry)"
-        note: "first CG spike 31.8 / 35.6 g at 6.1 / 7.4 ms, when the barrier's bumper meets the sill and floor; issue 20 asks at least 20 g before 10 ms"
-      t_first_peak_ms:
+        source: "NHTSA NCAP side MDB tests 7517 (2012 Toyota Camry) and 8560 (2014.5 Camry), struck car's CG as derived by a third party from NHTSA's accelerometers, filtered CFC 60: GitHub Glavin001/rubble, engine/docs/crash-reference/camry-side-comparison.md (docs/references.md, key rubble-camry)"
+        note: "first CG spike 31.8 / 35.6 g at 6.1 / 7.4 ms, when the barrier's bumper meets the sill and floor (CFC 60, as the source's sensor numbers); the model's rate is filtered the same way; issue 20 asks at least 20 g before 10 ms"
+      t_first_peak_cfc60_ms:
         low: 6.1
         high: 7.4
         source: "NHTSA tests 7517 and 8560 (key rubble-camry)"
