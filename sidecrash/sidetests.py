@@ -208,6 +208,8 @@ ACCEL_CUTOFF_HZ = 100.0
 ACCEL_WINDOW_S = (0.005, 0.200)
 #: Without a zero of the closing speed, its minimum counts only when below this share of v0 [-].
 ACCEL_MINIMUM_SHARE = 0.1
+
+
 def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_s2: np.ndarray, v0_m_s: float,
                         cutoff_hz: float | None = ACCEL_CUTOFF_HZ,
                         window_s: tuple[float, float] = ACCEL_WINDOW_S) -> dict[str, float]:
