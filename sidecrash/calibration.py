@@ -188,13 +188,18 @@ def _target(entry: Mapping[str, Any], where: str) -> Target:
 
 def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
     """Load a calibration spec by name (``sidecrash/data/calibration/<name>.yaml``) or path,
-    checked against :data:`SPEC_SCHEMA` (a violation is named ``<file>: <key>``)."""
+    checked against :data:`SPEC_SCHEMA` (a violation is named ``<file>: <key>``).
+
+    Its ``prior`` is a prior beside the spec (``<prior>.yaml``), else a bundled prior of that name
+    (so that a copied spec, a weighting variant, still finds it), else a parameter set's name or
+    path."""
     path = schema.bundled_path(name_or_path, CALIBRATION_DIR, "spec", "a calibration spec file",
                                listed=sorted(p.stem for p in CALIBRATION_DIR.glob("*.yaml") if not p.stem.endswith("-prior")))
     data = read_yaml_file(path, "spec")
     schema.validate(data, SPEC_SCHEMA, f"{path.name}:")
     prior = str(data["prior"])
-    prior_path = path.parent / f"{prior}.yaml"
+    beside, bundled = path.parent / f"{prior}.yaml", CALIBRATION_DIR / f"{prior}.yaml"
+    prior_path = beside if beside.exists() else bundled
     return CalibrationSpec(
         path=path,
         prior=str(prior_path if prior_path.exists() else prior),

@@ -36,6 +36,7 @@ __all__ = [
     "check_input_file",
     "open_regular",
     "check_output_folder",
+    "prefixed",
     "check_output_file",
     "check_arguments",
     "path_argument",
@@ -238,6 +239,21 @@ def check_output_file(path: str | os.PathLike, field: str) -> Path:
     if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode)):
         raise InputError(field, str(path), f"a file that can be written (this is {_kind(mode)})")
     return path
+
+
+#: The endings a command writes after an output prefix.
+PREFIX_SUFFIXES = (".csv", ".md")
+
+
+def prefixed(prefix: str | os.PathLike, suffix: str) -> Path:
+    """The file ``prefix`` + ``suffix`` of an output prefix (``--out results/v1.2`` gives
+    ``results/v1.2.csv``: a dot in the prefix is kept). A prefix that already ends in one of
+    :data:`PREFIX_SUFFIXES` has that ending replaced (``--out results/validation.csv`` gives
+    ``results/validation.csv`` and ``results/validation.md``)."""
+    prefix = Path(prefix)
+    if prefix.suffix in PREFIX_SUFFIXES:
+        prefix = prefix.with_suffix("")
+    return prefix.with_name(prefix.name + suffix)
 
 
 def path_argument(text: str) -> Path:

@@ -59,6 +59,18 @@ def test_unknown_spec_lists_valid_names():
     assert "sedan-2001" in str(exc.value)
 
 
+def test_a_copied_spec_finds_its_bundled_prior(tmp_path):
+    """A spec copied elsewhere (a weighting variant) names its prior as the bundled one does: a
+    prior beside the copy wins, else the bundled prior of that name."""
+    bundled = load_spec()
+    copy = tmp_path / "variant.yaml"
+    copy.write_text(Path(bundled.path).read_text())
+    assert Path(load_spec(copy).prior) == Path(bundled.prior)
+    beside = tmp_path / "sedan-2001-prior.yaml"
+    beside.write_text(Path(bundled.prior).read_text())
+    assert Path(load_spec(copy).prior) == beside
+
+
 def test_bad_spec_bounds(tmp_path):
     text = (Path(load_spec().path).read_text()
             .replace("bounds: [0.5, 5.0]", "bounds: [5.0, 0.5]"))
@@ -105,11 +117,12 @@ def test_required_targets_pass(validation):
 
 
 def test_validate_cli_writes_tables(tmp_path, capsys):
-    prefix = tmp_path / "val"
+    prefix = tmp_path / "val-y0.05"  # a dot in the prefix is kept, not taken for an ending
     status = main(["validate", "--out", str(prefix)])
-    table = pd.read_csv(prefix.with_suffix(".csv"))
+    table = pd.read_csv(tmp_path / "val-y0.05.csv")
     assert status == (0 if (table.passed | ~table.required).all() else 1)
-    assert prefix.with_suffix(".md").read_text().count("|") > 10
+    assert (tmp_path / "val-y0.05.md").read_text().count("|") > 10
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["val-y0.05.csv", "val-y0.05.md"]
 
 
 def test_validate_cli_unknown_params(tmp_path, capsys):

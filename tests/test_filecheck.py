@@ -93,3 +93,14 @@ def test_check_arguments_names_the_option(tmp_path):
     with pytest.raises(InputError, match="NUL"):
         filecheck.check_arguments({"set": ["a=b\x00"]})
     filecheck.check_arguments({"params": "sedan-2001", "esi": [1.0], "out": tmp_path / "new"})
+
+
+@pytest.mark.parametrize("prefix, csv, md", [
+    ("results/validation", "results/validation.csv", "results/validation.md"),
+    ("results/v1.2", "results/v1.2.csv", "results/v1.2.md"),  # a dot in the prefix is kept
+    ("results/validation.csv", "results/validation.csv", "results/validation.md"),  # the ending is replaced
+    ("fit.md", "fit.csv", "fit.md"),
+])
+def test_prefixed(prefix, csv, md):
+    assert str(filecheck.prefixed(prefix, ".csv")) == csv
+    assert str(filecheck.prefixed(prefix, ".md")) == md

@@ -5,7 +5,7 @@ import argparse
 from pathlib import Path
 
 from ..atomic import atomic_write_text
-from ..filecheck import check_output_file, path_argument
+from ..filecheck import check_output_file, path_argument, prefixed
 
 
 def register(subparsers) -> None:
@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     check_output_file(output_path(args, spec), "--output")  # before any collision is simulated
     if args.report is not None:
         for suffix in (".csv", ".md"):
-            check_output_file(args.report.with_suffix(suffix), "--report")
+            check_output_file(prefixed(args.report, suffix), "--report")
     with Progress("calibrate", unit="collisions simulated") as progress, \
             count_calls(batch, "simulate_many", progress, size=_n_scenarios):
         result = calibrate(spec)
@@ -72,8 +72,8 @@ def run(args: argparse.Namespace) -> int:
         print(note)
     print(f"wrote {output} ({result.nfev} model evaluations)")
     if args.report is not None:
-        write_fit_report(result, args.report.with_suffix(".csv"))
-        atomic_write_text(args.report.with_suffix(".md"), result.report.to_markdown(index=False) + "\n")
+        write_fit_report(result, prefixed(args.report, ".csv"))
+        atomic_write_text(prefixed(args.report, ".md"), result.report.to_markdown(index=False) + "\n")
     return 0
 
 

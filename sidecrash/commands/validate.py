@@ -5,7 +5,7 @@ import argparse
 from pathlib import Path
 
 from ..atomic import atomic_write_csv, atomic_write_text
-from ..filecheck import check_output_file, path_argument
+from ..filecheck import check_output_file, path_argument, prefixed
 from ..params import available_parameter_sets
 
 #: Exit status when a required target fails (2 is reserved for bad input).
@@ -41,19 +41,19 @@ def run(args: argparse.Namespace) -> int:
     from .. import batch
     from ..progress import Progress, count_calls
 
-    stem = args.out.with_name(args.out.name + "-sensitivity")
-    for path in (args.out.with_suffix(".csv"), args.out.with_suffix(".md"),
-                 *((stem.with_suffix(".csv"), stem.with_suffix(".md")) if args.sensitivity else ())):
+    stem = prefixed(prefixed(args.out, ""), "-sensitivity")
+    for path in (prefixed(args.out, ".csv"), prefixed(args.out, ".md"),
+                 *((prefixed(stem, ".csv"), prefixed(stem, ".md")) if args.sensitivity else ())):
         check_output_file(path, "--out")  # before any collision is simulated
     with Progress("validate", unit="collisions simulated") as progress, count_calls(batch, "simulate_many", progress, size=_n_scenarios):
-        table = write_validation(args.params, args.spec, args.out.with_suffix(".csv"), args.out.with_suffix(".md"))
+        table = write_validation(args.params, args.spec, prefixed(args.out, ".csv"), prefixed(args.out, ".md"))
     print(table[["target", "expected", "achieved", "tolerance", "passed", "required"]].to_string(index=False))
     if args.sensitivity:
         with Progress("sensitivity", unit="collisions simulated") as progress, \
                 count_calls(batch, "simulate_many", progress, size=_n_scenarios):
             sens = sensitivity(args.params, spec=args.spec)
-        atomic_write_csv(stem.with_suffix(".csv"), sens)
-        atomic_write_text(stem.with_suffix(".md"), sens.to_markdown(index=False, floatfmt=".4g") + "\n")
+        atomic_write_csv(prefixed(stem, ".csv"), sens)
+        atomic_write_text(prefixed(stem, ".md"), sens.to_markdown(index=False, floatfmt=".4g") + "\n")
         print(sens.to_string(index=False))
     failed = table[table.required & ~table.passed]
     if len(failed):
