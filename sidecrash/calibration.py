@@ -275,6 +275,13 @@ def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: M
         struck["elastic_limit_m"] = v["side_elastic_limit_m"]
     if "sharing_length_m" in v:
         struck["sharing_length_m"] = v["sharing_length_m"]
+    striking = out["vehicles"]["striking"]
+    if "front_recovery_ratio" in v:
+        striking["elastic_fraction"] = v["front_recovery_ratio"]
+    if "front_elastic_limit_m" in v:
+        striking["elastic_limit_m"] = v["front_elastic_limit_m"]
+    if "front_unloading_exponent" in v:
+        striking["unloading_exponent"] = v["front_unloading_exponent"]
     if "side_unloading_exponent" in v:
         struck["unloading_exponent"] = v["side_unloading_exponent"]
     if "torso_door_stiffness_N_per_m" in v:
@@ -579,7 +586,8 @@ def _record_provenance(params: dict[str, Any], spec: CalibrationSpec, values: Ma
                                      "sill_residual_fraction", "sill_softening_crush_m",
                                      "door_beam_residual_fraction", "door_beam_softening_crush_m",
                                      "side_recovery_ratio", "side_elastic_limit_m", "side_unloading_exponent",
-                                     "sharing_length_m") if k in values}
+                                     "sharing_length_m", "front_recovery_ratio", "front_elastic_limit_m",
+                                     "front_unloading_exponent") if k in values}
     if "load_paths" in struck and "sill_collapse_N_per_m" in fitted:
         prov["vehicles.struck.load_paths"] = (
             "fitted by " + run % "1" + ": the sill under the door openings (B2-B6) and the door beams (B3, B5), "
@@ -590,7 +598,10 @@ def _record_provenance(params: dict[str, Any], spec: CalibrationSpec, values: Ma
     for key, path in (("side_recovery_ratio", "vehicles.struck.elastic_fraction"),
                       ("side_elastic_limit_m", "vehicles.struck.elastic_limit_m"),
                       ("side_unloading_exponent", "vehicles.struck.unloading_exponent"),
-                      ("sharing_length_m", "vehicles.struck.sharing_length_m")):
+                      ("sharing_length_m", "vehicles.struck.sharing_length_m"),
+                      ("front_recovery_ratio", "vehicles.striking.elastic_fraction"),
+                      ("front_elastic_limit_m", "vehicles.striking.elastic_limit_m"),
+                      ("front_unloading_exponent", "vehicles.striking.unloading_exponent")):
         if key in fitted:
             prov[path] = "fitted by " + run % "1" + f": {key} = {fitted[key]:g} (prior: {prov.get(path, 'estimated')})"
     prov[f"dummy.links.{TORSO_DOOR_LINK}.k_N_per_m"] = (

@@ -53,6 +53,24 @@ def test_zone_law_from_shape_parameters():
         assert zone.force_per_width_N_per_m(0.1) == pytest.approx(1.0e6 * spec.front_zone_factors[zone.name] * 0.1)
 
 
+def test_front_recovery_parameters_reach_the_striking_car():
+    """A spec may free the striking front's recovery (a weighting variant of docs/calibration.md):
+    its recovery ratio, largest recovery and unloading exponent land on the striking car, whose
+    saturating recovery law then gives e(0.2 m) = 0.25 0.2 / (1 + 0.25 0.2 / 0.05) = 25 mm."""
+    from sidecrash.contact import SeriesTable
+
+    spec = load_spec()
+    prior = load_parameter_set(spec.prior)
+    values = {"front_recovery_ratio": 0.25, "front_elastic_limit_m": 0.05, "front_unloading_exponent": 3.0}
+    params = apply_parameters(prior, spec, values)
+    striking = params["vehicles"]["striking"]
+    assert (striking["elastic_fraction"], striking["elastic_limit_m"], striking["unloading_exponent"]) == (0.25, 0.05, 3.0)
+    car = vehicle_from_params(striking, "striking")
+    # e(c) = eps0 c / (1 + eps0 c / e_max): at c = 0.2 m, 0.05 / (1 + 1) = 0.025 m.
+    assert SeriesTable.elastic_recovery_m(np.array([0.2]), car.elastic_fraction, car.elastic_limit_m)[0] == pytest.approx(0.025)
+    assert prior["vehicles"]["striking"]["elastic_limit_m"] != 0.05  # the prior itself is untouched
+
+
 def test_unknown_spec_lists_valid_names():
     with pytest.raises(InputError) as exc:
         load_spec("no-such-spec")
