@@ -20,6 +20,11 @@ tests:
         high: 221.0
         source: "same five NCAP MDB tests, static crush from NHTSA's API (as listed in crashvlm kinematics.csv)"
         note: "the car's permanent crush: compared with the model's permanent crush of the compartment zones (B3-B5)"
+      residual_crush_B4_mm:
+        low: 225.0
+        high: 258.0
+        source: "NHTSA NCAP side MDB tests 7517 (2012 Toyota Camry) and 8560 (2014.5 Camry), static crush at level 3 (mid-door) 1200-1500 mm behind the impact line: 7517 239 / 241 / 238 mm, 8560 248 / 258 / 225 mm; 7517 keeps at least 200 mm at hip and mid-door levels from 150 to 1950 mm behind the line (reports p. 22-29), as read by a third party: GitHub Glavin001/rubble, engine/docs/crash-reference/camry-side-comparison.md, sections 3 and 4 (key rubble-camry)"
+        note: "the stations of the model's B-pillar zone B4, 1.32-1.52 m behind the face's forward edge (the impact line); the tests' crush is nearly uniform across the face, with no dip at the pillar"
       first_peak_cfc60_g:
         low: 31.8
         high: 35.6
