@@ -60,6 +60,7 @@ QUANTITIES = {
     "max_crush_cm": ("cm", "residual crush of the compartment zones (B3-B5), largest"),
     "b_pillar_to_seat_centreline_cm": ("cm", "residual B-pillar crush less the side-to-seat-centreline distance"),
     "residual_crush_B4_mm": ("mm", "residual crush of the B-pillar zone B4"),
+    "face_crush_mm": ("mm", "largest crush of the striking body's zones (a barrier's face)"),
     "restitution": ("-", "restitution along the contact normal (NaN: no separation)"),
     "first_peak_g": ("g", "first peak of the struck car's lateral CG acceleration, before 10 ms"),
     "t_first_peak_ms": ("ms", "time of that first peak"),
@@ -112,6 +113,7 @@ def model_quantities(result, params: Mapping[str, Any] | None = None) -> dict[st
         "max_crush_cm": 1e2 * residual,
         "b_pillar_to_seat_centreline_cm": 1e2 * (s["residual_crush_B4_m"] - (half_width - seat)),
         "residual_crush_B4_mm": 1e3 * s["residual_crush_B4_m"],
+        "face_crush_mm": 1e3 * s["max_crush_A_m"],
         "restitution": s["restitution"],
     }
     derived = accelerometer_crush_of(result)

@@ -92,6 +92,7 @@ def test_comparison_quantities_follow_the_summary(comparison):
     to_seat = params["vehicles"]["struck"]["width_m"] / 2 - params["dummy"]["parts"]["spine"]["v_m"]
     assert rows["b_pillar_to_seat_centreline_cm"] == pytest.approx(1e2 * (s["residual_crush_B4_m"] - to_seat), rel=1e-12)
     assert rows["residual_crush_B4_mm"] == pytest.approx(1e3 * s["residual_crush_B4_m"], rel=1e-12)
+    assert rows["face_crush_mm"] == pytest.approx(1e3 * s["max_crush_A_m"], rel=1e-12)
     # The mutual crush (CG approach) exceeds the honeycomb face's own crush, which is positive:
     # both bodies crush (the struck car yaws, so its zones' crush ahead of the CG can exceed the
     # CG approach).

@@ -25,6 +25,11 @@ tests:
         high: 258.0
         source: "NHTSA NCAP side MDB tests 7517 (2012 Toyota Camry) and 8560 (2014.5 Camry), static crush at level 3 (mid-door) 1200-1500 mm behind the impact line: 7517 239 / 241 / 238 mm, 8560 248 / 258 / 225 mm; 7517 keeps at least 200 mm at hip and mid-door levels from 150 to 1950 mm behind the line (reports p. 22-29), as read by a third party: GitHub Glavin001/rubble, engine/docs/crash-reference/camry-side-comparison.md, sections 3 and 4 (key rubble-camry)"
         note: "the stations of the model's B-pillar zone B4, 1.32-1.52 m behind the face's forward edge (the impact line); the tests' crush is nearly uniform across the face, with no dip at the pillar"
+      face_crush_mm:
+        low: 152.0
+        high: 179.0
+        source: "NHTSA NCAP side MDB tests 7517 and 8560: 'MDB honeycomb crushed 152-179 mm at the bumper, 55-105 mm above' (reports p. 22-29 / 25-27, as read by a third party: GitHub Glavin001/rubble, engine/docs/crash-reference/camry-side-comparison.md, section 3; key rubble-camry)"
+        note: "the barrier face's deepest crush, at its bumper element; the model's face is planar (its layers combined), so its largest zone crush is compared"
       first_peak_cfc60_g:
         low: 31.8
         high: 35.6
