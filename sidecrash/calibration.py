@@ -220,6 +220,20 @@ def _zone_width(zone: Mapping[str, Any], edge: str) -> float:
     return float(np.ptp(poly[:, axis]))
 
 
+#: Fitted values that set one key of a car's parameter set: name -> (car, key). The recovery
+#: keys are those of the saturating law e(c) = eps0 c / (1 + eps0 c / e_max) and its power-law
+#: unloading (sidecrash.contact); the order is that of the provenance entries written.
+CAR_VALUES = {
+    "side_recovery_ratio": ("struck", "elastic_fraction"),
+    "side_elastic_limit_m": ("struck", "elastic_limit_m"),
+    "side_unloading_exponent": ("struck", "unloading_exponent"),
+    "sharing_length_m": ("struck", "sharing_length_m"),
+    "front_recovery_ratio": ("striking", "elastic_fraction"),
+    "front_elastic_limit_m": ("striking", "elastic_limit_m"),
+    "front_unloading_exponent": ("striking", "unloading_exponent"),
+}
+
+
 def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: Mapping[str, float]) -> dict[str, Any]:
     """A copy of ``params`` with the zone and dummy values implied by the fitted parameters.
 
@@ -268,22 +282,9 @@ def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: M
         for field_name in ("residual_fraction", "softening_crush_m"):
             if f"{path}_{field_name}" in v and path in struck.get("load_paths", {}):
                 struck["load_paths"][path][field_name] = v[f"{path}_{field_name}"]
-    if "side_recovery_ratio" in v:
-        struck["elastic_fraction"] = v["side_recovery_ratio"]
-    if "side_elastic_limit_m" in v:
-        # The saturating recovery e(c) = eps0 c / (1 + eps0 c / e_max) (sidecrash.contact).
-        struck["elastic_limit_m"] = v["side_elastic_limit_m"]
-    if "sharing_length_m" in v:
-        struck["sharing_length_m"] = v["sharing_length_m"]
-    striking = out["vehicles"]["striking"]
-    if "front_recovery_ratio" in v:
-        striking["elastic_fraction"] = v["front_recovery_ratio"]
-    if "front_elastic_limit_m" in v:
-        striking["elastic_limit_m"] = v["front_elastic_limit_m"]
-    if "front_unloading_exponent" in v:
-        striking["unloading_exponent"] = v["front_unloading_exponent"]
-    if "side_unloading_exponent" in v:
-        struck["unloading_exponent"] = v["side_unloading_exponent"]
+    for key, (car, field_name) in CAR_VALUES.items():
+        if key in v:
+            out["vehicles"][car][field_name] = v[key]
     if "torso_door_stiffness_N_per_m" in v:
         out["dummy"]["links"][TORSO_DOOR_LINK]["k_N_per_m"] = v["torso_door_stiffness_N_per_m"]
     return out
@@ -585,9 +586,7 @@ def _record_provenance(params: dict[str, Any], spec: CalibrationSpec, values: Ma
     fitted = {k: values[k] for k in ("sill_collapse_N_per_m", "door_beam_collapse_N_per_m", "path_yield_crush_m",
                                      "sill_residual_fraction", "sill_softening_crush_m",
                                      "door_beam_residual_fraction", "door_beam_softening_crush_m",
-                                     "side_recovery_ratio", "side_elastic_limit_m", "side_unloading_exponent",
-                                     "sharing_length_m", "front_recovery_ratio", "front_elastic_limit_m",
-                                     "front_unloading_exponent") if k in values}
+                                     *CAR_VALUES) if k in values}
     if "load_paths" in struck and "sill_collapse_N_per_m" in fitted:
         prov["vehicles.struck.load_paths"] = (
             "fitted by " + run % "1" + ": the sill under the door openings (B2-B6) and the door beams (B3, B5), "
@@ -595,13 +594,8 @@ def _record_provenance(params: dict[str, Any], spec: CalibrationSpec, values: Ma
             "paths softening past their collapse to residual_fraction q over softening_crush_m (Kecman 1983, key Kecman1983); spread_m "
             "estimated (the door's lower edge closes over the sill flange, about 0.1 m); "
             + ", ".join(f"{k} = {v:g}" for k, v in fitted.items() if "collapse" in k or "yield" in k or "residual" in k or "softening" in k))
-    for key, path in (("side_recovery_ratio", "vehicles.struck.elastic_fraction"),
-                      ("side_elastic_limit_m", "vehicles.struck.elastic_limit_m"),
-                      ("side_unloading_exponent", "vehicles.struck.unloading_exponent"),
-                      ("sharing_length_m", "vehicles.struck.sharing_length_m"),
-                      ("front_recovery_ratio", "vehicles.striking.elastic_fraction"),
-                      ("front_elastic_limit_m", "vehicles.striking.elastic_limit_m"),
-                      ("front_unloading_exponent", "vehicles.striking.unloading_exponent")):
+    for key, (car, field_name) in CAR_VALUES.items():
+        path = f"vehicles.{car}.{field_name}"
         if key in fitted:
             prov[path] = "fitted by " + run % "1" + f": {key} = {fitted[key]:g} (prior: {prov.get(path, 'estimated')})"
     prov[f"dummy.links.{TORSO_DOOR_LINK}.k_N_per_m"] = (
