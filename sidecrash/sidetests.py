@@ -139,6 +139,20 @@ TEST_PULSE_CFC = 60
 PRE_IMPACT_S = 0.05
 
 
+def _at_rest_before(t_s: np.ndarray, channels: Mapping[str, np.ndarray]) -> tuple[int, np.ndarray, list[np.ndarray]]:
+    """A model record as a test record is: :data:`PRE_IMPACT_S` of zeros put before first contact.
+
+    The times and channels are checked (:func:`sidecrash.signals.time_series`, uniform sampling);
+    returns the number of samples put before, the extended times [s] and channels."""
+    from .signals import sampling_interval_s, time_series
+
+    t, *values = time_series(t_s, channels, min_samples=2, size_suffix=".size")
+    dt = sampling_interval_s(t)
+    n_pre = int(round(PRE_IMPACT_S / dt))
+    before = t[0] - dt * np.arange(n_pre, 0, -1)
+    return n_pre, np.concatenate([before, t]), [np.concatenate([np.zeros(n_pre), x]) for x in values]
+
+
 def filtered_as_recorded(t_s: np.ndarray, x: np.ndarray, cfc_class: int) -> np.ndarray:
     """A model channel filtered (SAE J211 CFC, :func:`sidecrash.signals.cfc_filter`) as a test
     record is: with :data:`PRE_IMPACT_S` of zeros before first contact, which are cut off again.
@@ -154,12 +168,8 @@ def filtered_as_recorded(t_s: np.ndarray, x: np.ndarray, cfc_class: int) -> np.n
     """
     from .signals import cfc_filter
 
-    t = np.asarray(t_s, dtype=float)
-    dt = float(t[1] - t[0])
-    n_pre = int(round(PRE_IMPACT_S / dt))
-    before = t[0] - dt * np.arange(n_pre, 0, -1)
-    return cfc_filter(np.concatenate([before, t]), np.concatenate([np.zeros(n_pre), np.asarray(x, float)]),
-                      cfc_class)[n_pre:]
+    n_pre, t, (padded,) = _at_rest_before(t_s, {"x": x})
+    return cfc_filter(t, padded, cfc_class)[n_pre:]
 
 
 def _first_crossing_s(t_s: np.ndarray, v: np.ndarray, level: float) -> float:
@@ -261,23 +271,16 @@ def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_
         above the share), ``rule`` (1: zero of w, 2: minimum of w, 0: neither) and
         ``closing_min_m_s``, the least w in the window [m/s].
     """
-    t = np.asarray(t_s, dtype=float)
-    a_b = np.asarray(a_barrier_m_s2, dtype=float)
-    a_s = np.asarray(a_struck_m_s2, dtype=float)
+    from .signals import integrate
+
+    n_pre, t, (a_b, a_s) = _at_rest_before(t_s, {"a_barrier_m_s2": a_barrier_m_s2, "a_struck_m_s2": a_struck_m_s2})
     if cutoff_hz is not None:
         from scipy.signal import butter, filtfilt  # here, not at import
 
-        dt = float(t[1] - t[0])
-        n_pre = int(round(PRE_IMPACT_S / dt))
-        num, den = butter(4, cutoff_hz / (0.5 / dt))
-        a_b = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_b]))[n_pre:]
-        a_s = filtfilt(num, den, np.concatenate([np.zeros(n_pre), a_s]))[n_pre:]
-    steps = np.diff(t)
-
-    def integral(a):
-        return np.concatenate([[0.0], np.cumsum(0.5 * (a[1:] + a[:-1]) * steps)])
-
-    w = v0_m_s + integral(a_b) - integral(a_s)
+        num, den = butter(4, cutoff_hz / (0.5 / float(t[1] - t[0])))
+        a_b, a_s = filtfilt(num, den, a_b), filtfilt(num, den, a_s)
+    t, a_b, a_s = t[n_pre:], a_b[n_pre:], a_s[n_pre:]
+    w = integrate(t, a_b, v0_m_s) - integrate(t, a_s)
     inside = (t > window_s[0]) & (t <= window_s[1])
     crossing = np.flatnonzero(inside & (w <= 0.0))
     least = float(np.min(w[inside])) if inside.any() else float("nan")

@@ -195,6 +195,17 @@ def test_filtered_as_recorded_smooths_a_spike_and_keeps_its_area():
     assert np.trapezoid(f, t) == pytest.approx(np.trapezoid(a, t), rel=0.005)
 
 
+@pytest.mark.parametrize("fn", [
+    lambda t, a: sidetests.accelerometer_crush(t, a, a[:-1], 17.2),
+    lambda t, a: sidetests.filtered_as_recorded(t[::-1], a, 60),
+])
+def test_derivations_name_a_bad_record(fn):
+    """A record of mismatched lengths or unsorted times is one InputError, not a traceback."""
+    t = np.linspace(0.0, 0.1, 201)
+    with pytest.raises(InputError):
+        fn(t, np.zeros_like(t))
+
+
 def test_unknown_test_name():
     with pytest.raises(InputError, match=r"side_tests.tests\[0\].name"):
         sidetests.side_test_comparison([{"name": "euro-ncap", "scenario": TESTS[0]["scenario"]}])

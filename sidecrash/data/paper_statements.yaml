@@ -201,20 +201,20 @@ validation_reasons:
   P_joint_AIS4_dv32_40: >-
     The torso AIS4+ risk rises with rib deflection faster than the paper's curves suggest.
   ncap_first_peak_cfc60_g: >-
-    Filtered CFC 60 as the tests' figures, the sill's spike is 0.2 g under 20 g (22.5 g
-    unfiltered, the fitted target); fits that pass it give up the peak Delta-V or the
+    Filtered CFC 60 as the tests' figures, the sill's spike stays under 20 g (the fitted target
+    is the unfiltered rate, which passes); fits that pass it give up the peak Delta-V or the
     restitution range (docs/calibration.md, section "The struck side as a structure").
   ncap_t_max_crush_accel_ms: >-
     Derived as the tests' figure was (CG accelerations from the crabbed barrier's travel speed),
-    the model's pulse ends at 51.5 ms: its spring-back is over within about 10 ms, where the
-    tests' barriers push on to 88-110 ms (docs/calibration.md, section "The struck side as a
+    the model's pulse ends too early: its spring-back is over within about 10 ms of its peak,
+    while the tests' barriers push on (docs/calibration.md, section "The struck side as a
     structure").
   iihs_b_pillar_to_seat_centreline_cm: >-
-    A pillar 21 times as stiff as the door keeps the paper's B3/B4 = 1.15; fits weighted for the
-    B-pillar reach -25 cm at best and lose the required B5 work or the NCAP peak Delta-V
-    (docs/calibration.md, section "The struck side as a structure").
+    A pillar about 20 times as stiff as the door keeps the paper's B3/B4 = 1.15; fits weighted for
+    the B-pillar reach the window's edge at best and lose the required B5 work or the NCAP peak
+    Delta-V (docs/calibration.md, section "The struck side as a structure").
   restitution_drop_30_60kmh: >-
-    The restitution falls with speed, by 0.0098 where the spec asks 0.01; a recovering striking
+    The restitution falls with speed, but by less than the spec's margin; a recovering striking
     front doubles the fall but takes the restitution at 30 km/h over 0.25 (docs/calibration.md,
     section "The struck side as a structure").
   default: >-
