@@ -180,6 +180,7 @@ DATA_FILES = [
     (DATA / "paper_statements.yaml", "paper_statements"),
     (DATA / "sidetests" / "published.yaml", "sidetests"),
     *[(p, "uncertainty") for p in sorted((DATA / "uncertainty").glob("*.yaml"))],
+    *[(p, "calibration_variants") for p in sorted((DATA / "calibration" / "variants").glob("*.yaml"))],
     *[(p, "scenario") for p in sorted((ROOT / "config" / "scenarios").glob("*.yaml"))],
 ]
 
