@@ -200,6 +200,11 @@ def load_spec(name_or_path: str | Path = "sedan-2001") -> CalibrationSpec:
     prior = str(data["prior"])
     beside, bundled = path.parent / f"{prior}.yaml", CALIBRATION_DIR / f"{prior}.yaml"
     prior_path = beside if beside.exists() else bundled
+    for stage in ("structure_parameters", "occupant_parameters"):
+        for name in data[stage]:
+            if name not in KNOWN_PARAMETERS:
+                raise InputError(f"{path.name}: {stage}.{name}", name,
+                                 "a parameter the calibration applies: " + ", ".join(sorted(KNOWN_PARAMETERS)))
     return CalibrationSpec(
         path=path,
         prior=str(prior_path if prior_path.exists() else prior),
@@ -288,6 +293,22 @@ def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: M
     if "torso_door_stiffness_N_per_m" in v:
         out["dummy"]["links"][TORSO_DOOR_LINK]["k_N_per_m"] = v["torso_door_stiffness_N_per_m"]
     return out
+
+#: Every parameter name :func:`apply_parameters` reads: a spec's parameter of another name would
+#: be fitted without effect, so :func:`load_spec` refuses it.
+KNOWN_PARAMETERS = frozenset({
+    "kappa_door_N_per_m2", "rear_door_ratio", "pillar_ratio", "progression_depth_m", "kappa_front_N_per_m2",
+    "sill_collapse_N_per_m", "door_beam_collapse_N_per_m", "path_yield_crush_m",
+    *(f"{path}_{name}" for path in ("sill", "door_beam") for name in ("residual_fraction", "softening_crush_m")),
+    *CAR_VALUES, "torso_door_stiffness_N_per_m"})
+
+
+def _achieved(metrics: Mapping[str, float], target: Target) -> float:
+    """A target's achieved value among the probe metrics; a name no probe computes is an
+    :class:`InputError` naming it (instead of a KeyError deep in a fit)."""
+    if target.name not in metrics:
+        raise InputError(f"targets[{target.name}].name", target.name, "a probe metric: " + ", ".join(sorted(metrics)))
+    return metrics[target.name]
 
 
 #: Worker processes of the probe batches (:func:`sidecrash.simulate_many`): a batch holds 2-9
@@ -519,7 +540,7 @@ def calibrate(spec: CalibrationSpec | str | Path = "sedan-2001") -> CalibrationR
         nonlocal nfev
         nfev += 1
         m = probe_metrics(apply_parameters(prior, spec, structure_values(x)), spec, stages=("structure",))
-        return np.array([t.residual(m[t.name]) for t in structure_targets])
+        return np.array([t.residual(_achieved(m, t)) for t in structure_targets])
 
     x0 = np.array([_to_x(p, p.initial) for p in free])
     lo = np.array([_to_x(p, p.lower) for p in free])
@@ -537,7 +558,7 @@ def calibrate(spec: CalibrationSpec | str | Path = "sedan-2001") -> CalibrationR
         nonlocal nfev
         nfev += 1
         m = probe_metrics(apply_parameters(fitted, spec, {par.name: _from_x(par, x)}), spec, stages=("occupant",))
-        return float(sum(t.residual(m[t.name]) ** 2 for t in occupant_targets))
+        return float(sum(t.residual(_achieved(m, t)) ** 2 for t in occupant_targets))
 
     res = minimize_scalar(occupant_cost, bounds=(_to_x(par, par.lower), _to_x(par, par.upper)), method="bounded",
                           options={"xatol": 1e-3, "maxiter": _MAX_ITER_SCALAR})
@@ -666,7 +687,7 @@ def validate(params: str | Path | Mapping[str, Any] = "sedan-2001", spec: Calibr
     m = probe_metrics(p, spec)
     rows = []
     for t in spec.targets:
-        achieved = float(m[t.name])
+        achieved = float(_achieved(m, t))
         rows.append({"target": t.name, "source": t.source, "expected": t.expected_text,
                      "achieved": _round(achieved) if math.isfinite(achieved) else achieved,
                      "tolerance": t.tolerance_text, "passed": t.passed(achieved), "required": t.required,

@@ -122,3 +122,22 @@ def test_the_markdown_marks_misses_and_counts_targets():
     assert "| x_mm | [0, 2] | 1 | 3* |" in text
     assert "| P_torso_AIS3_at_50kJ |  | 0.25 | - |" in text
     assert "| targets of the base spec met | | 1 of 1 | 0 of 1 |" in text
+
+
+def test_a_parameter_the_calibration_does_not_apply_is_refused(tmp_path):
+    # A complete entry under a misspelt name would be fitted without any effect.
+    variant = {"name": "typo", "description": "d", "parameters": {
+        "front_recovery_ratoi": {"initial": 0.1, "bounds": [0.02, 0.6]}}}
+    path = write_variant_spec("sedan-2001", variant, tmp_path / "spec-typo.yaml")
+    with pytest.raises(InputError, match=r"structure_parameters\.front_recovery_ratoi.*front_recovery_ratio"):
+        load_spec(path)
+
+
+def test_a_target_no_probe_computes_is_one_input_error(tmp_path):
+    from sidecrash.calibration import validate
+
+    variant = {"name": "t", "description": "d", "targets": {"no_such_metric_ms": {
+        "source": "synthetic", "range": [0.0, 1.0], "stage": "structure"}}}
+    path = write_variant_spec("sedan-2001", variant, tmp_path / "spec-t.yaml")
+    with pytest.raises(InputError, match=r"targets\[no_such_metric_ms\]\.name.*a probe metric"):
+        validate("sedan-2001", path)
