@@ -64,3 +64,21 @@ variants:
       ncap_first_peak_g: {weight: 0.0}
       ncap_first_peak_cfc60_g: {weight: 3.0}
       ncap_t_max_crush_accel_ms: {weight: 3.0}
+  - name: G3b
+    description: "G3 with the front's largest recovery bounded at 0.08 m instead of 0.16 m: the fit lands in another basin (front recovery at most 5.4 mm, side unloading exponent 7.2), with the filtered first peak and the restitution range both met"
+    parameters:
+      path_yield_crush_m: {initial: 0.05}
+      front_recovery_ratio:
+        initial: 0.1
+        bounds: [0.02, 0.6]
+        log: true
+        description: "elastic recovery of the striking front per unit of small crush (variant G3b)"
+      front_elastic_limit_m:
+        initial: 0.004
+        bounds: [0.002, 0.08]
+        log: true
+        description: "largest elastic recovery of a front zone [m] (variant G3b)"
+    targets:
+      ncap_first_peak_g: {weight: 0.0}
+      ncap_first_peak_cfc60_g: {weight: 3.0}
+      ncap_t_max_crush_accel_ms: {weight: 3.0}
