@@ -36,7 +36,7 @@ from .simulation import simulate
 from . import schema
 from .yamlio import read_yaml_file
 
-__all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "accelerometer_crush", "accelerometer_crush_of",
+__all__ = ["COMPARISON_COLUMNS", "FACE_SENSITIVE_PCT", "accelerometer_crush", "accelerometer_crush_of", "barrier_and_yaw_kinematics",
            "filtered_as_recorded", "load_published", "model_quantities", "side_test_comparison", "write_side_test_comparison"]
 
 #: The bundled published figures.
@@ -70,6 +70,12 @@ QUANTITIES = {
     "v50_over_peak": ("-", "struck car's lateral CG velocity at 50 ms over its peak"),
     "peak_delta_v_m_s": ("m/s", "peak lateral Delta-V of the struck car's CG"),
     "t_separation_ms": ("ms", "separation (end of the run when the cars still touch)"),
+    "v50_m_s": ("m/s", "struck car's lateral CG velocity at 50 ms"),
+    "barrier_delta_v_150ms_m_s": ("m/s", "striking body's longitudinal CG acceleration integrated from contact to 150 ms (a barrier's axis Delta-V, as its accelerometer gives it)"),
+    "barrier_peak_decel_cfc60_g": ("g", "striking body's largest longitudinal CG deceleration, filtered CFC 60"),
+    "t_barrier_peak_decel_cfc60_ms": ("ms", "time of that largest deceleration"),
+    "yaw_100ms_deg": ("deg", "struck car's yaw at 100 ms, positive with the nose turning toward the striking body"),
+    "yaw_150ms_deg": ("deg", "struck car's yaw at 150 ms, positive with the nose turning toward the striking body"),
     E_SI_kJ: ("kJ", "side impact energy (eq. 2)"),
     "HIC36": ("-", "head injury criterion"),
     "rib_deflection_mm": ("mm", "largest rib deflection"),
@@ -122,6 +128,7 @@ def model_quantities(result, params: Mapping[str, Any] | None = None) -> dict[st
     for key in (E_SI_kJ, "HIC36", "rib_deflection_mm", "P_head_AIS3", "P_torso_AIS3", "P_joint_AIS4"):
         out[key] = float(s.get(key, np.nan))
     out.update(struck_lateral_kinematics(result))
+    out.update(barrier_and_yaw_kinematics(result))
     return {k: float(v) for k, v in out.items()}
 
 
@@ -193,7 +200,8 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
         ``first_peak_cfc60_g`` and ``t_first_peak_cfc60_ms`` (the same of a filtered CFC 60 as
         the tests' figures, :func:`filtered_as_recorded`),
         ``peak_delta_v_m_s`` (largest v), ``t_half_delta_v_ms`` (first time v reaches half of
-        that), ``v50_over_peak`` (v at :data:`EXCHANGE_END_S` over the peak) and
+        that), ``v50_over_peak`` (v at :data:`EXCHANGE_END_S` over the peak), ``v50_m_s`` (v
+        there [m/s]; NaN if the run ends before) and
         ``t_separation_ms`` (the separation, or the end of the run when the cars still touch).
     """
     s, ts = result.summary, result.timeseries
@@ -212,7 +220,55 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
             "first_peak_cfc60_g": float(a_test[early][i_test]), "t_first_peak_cfc60_ms": 1e3 * float(t[early][i_test]),
             "peak_delta_v_m_s": peak, "t_half_delta_v_ms": 1e3 * _first_crossing_s(t, v, 0.5 * peak),
             "v50_over_peak": float(np.interp(EXCHANGE_END_S, t, v) / peak) if peak > 0 else float("nan"),
+            "v50_m_s": _at_time(t, v, EXCHANGE_END_S),
             "t_separation_ms": 1e3 * float(t_sep)}
+
+
+def _at_time(t_s: np.ndarray, x: np.ndarray, when_s: float) -> float:
+    """x at ``when_s`` [s] by linear interpolation; NaN when the run ends before it (a value at
+    a time the record does not reach is not extrapolated)."""
+    if t_s[-1] < when_s - 1e-9:
+        return float("nan")
+    return float(np.interp(when_s, t_s, x))
+
+
+#: Time [s] at which the tests' barrier Delta-V is read (NHTSA's records end at 150 ms).
+BARRIER_DELTA_V_S = 0.150
+#: Times [s] at which the tests' yaw of the struck car is read.
+YAW_TIMES_S = (0.100, 0.150)
+
+
+def barrier_and_yaw_kinematics(result) -> dict[str, float]:
+    """The barrier's deceleration and the struck car's yaw, as the NCAP tests' figures give them.
+
+    Time zero is first contact (the scenarios start touching, ``impact.initial_gap_m`` 0).
+
+    Returns
+    -------
+    dict
+        ``barrier_delta_v_150ms_m_s``: the striking body's longitudinal CG acceleration (its own
+        axis, as an accelerometer on it) integrated to :data:`BARRIER_DELTA_V_S` [m/s], negative
+        when it slows; ``barrier_peak_decel_cfc60_g`` and ``t_barrier_peak_decel_cfc60_ms``: the
+        largest deceleration of that channel filtered CFC 60 (:func:`filtered_as_recorded`) [g]
+        and its time [ms]; ``yaw_100ms_deg`` and ``yaw_150ms_deg``: the struck car's heading
+        change at :data:`YAW_TIMES_S`, positive when its nose turns toward the striking body
+        (toward the struck side) [deg]. A time the run does not reach gives NaN.
+    """
+    from .signals import integrate
+
+    ts = result.timeseries
+    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    t = ts["t_s"].to_numpy()
+    a = ts["a_long_A_m_s2"].to_numpy()
+    decel = filtered_as_recorded(t, -a / G_ACCEL_m_s2, TEST_PULSE_CFC)
+    i_peak = int(np.argmax(decel))
+    psi = ts["psi_B_rad"].to_numpy()
+    yaw = np.degrees(side * (psi - psi[0]))
+    out = {"barrier_delta_v_150ms_m_s": _at_time(t, integrate(t, a), BARRIER_DELTA_V_S),
+           "barrier_peak_decel_cfc60_g": float(decel[i_peak]), "t_barrier_peak_decel_cfc60_ms": 1e3 * float(t[i_peak])}
+    for when in YAW_TIMES_S:
+        out[f"yaw_{1e3 * when:.0f}ms_deg"] = _at_time(t, yaw, when)
+    return out
 
 
 #: Low-pass cut-off of the accelerations in the tests' crush derivation (fourth-order Butterworth,

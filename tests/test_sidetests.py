@@ -122,6 +122,51 @@ def test_lateral_kinematics_of_a_synthetic_pulse():
     assert k["first_peak_cfc60_g"] == pytest.approx(k["first_peak_g"], rel=0.01)
     assert k["t_first_peak_cfc60_ms"] == pytest.approx(10.0, abs=0.05)
     assert k["t_separation_ms"] == pytest.approx(150.0)
+    assert k["v50_m_s"] == pytest.approx(v_peak)  # the pulse is over at T = 40 ms
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_barrier_and_yaw_kinematics_of_a_synthetic_record(side):
+    """SYNTHETIC: a barrier decelerating as a(t) = -A sin(pi t / T) for t <= T loses 2 A T / pi
+    (closed form) and is decelerated most at T / 2; a struck car yawing at a constant rate w
+    with its nose toward the barrier has turned by w t."""
+    class R:
+        pass
+    t = np.linspace(0.0, 0.15, 3001)
+    big_a, big_t, w = 180.0, 0.06, 1.8  # [m/s^2], [s], [rad/s]
+    a = np.where(t <= big_t, -big_a * np.sin(np.pi * t / big_t), 0.0)
+    sign = 1.0 if side == "left" else -1.0  # the nose turns toward the struck side
+    r = R()
+    r.timeseries = pd.DataFrame({"t_s": t, "a_long_A_m_s2": a, "psi_B_rad": 0.3 + sign * w * t})
+    r.scenario = {"impact": {"side": side}}
+    k = sidetests.barrier_and_yaw_kinematics(r)
+    assert k["barrier_delta_v_150ms_m_s"] == pytest.approx(-2 * big_a * big_t / np.pi, rel=1e-5)
+    # A 8.3 Hz half sine passes the CFC 60 filter (about -3 dB at 100 Hz) to 1 %.
+    assert k["barrier_peak_decel_cfc60_g"] == pytest.approx(big_a / 9.80665, rel=0.01)
+    assert k["t_barrier_peak_decel_cfc60_ms"] == pytest.approx(30.0, abs=0.5)
+    assert k["yaw_100ms_deg"] == pytest.approx(np.degrees(w * 0.1), rel=1e-9)
+    assert k["yaw_150ms_deg"] == pytest.approx(np.degrees(w * 0.15), rel=1e-9)
+    # A record that ends before 150 ms reads NaN there, not an extrapolation.
+    r.timeseries = r.timeseries[r.timeseries["t_s"] <= 0.12]
+    k = sidetests.barrier_and_yaw_kinematics(r)
+    assert math.isnan(k["barrier_delta_v_150ms_m_s"]) and math.isnan(k["yaw_150ms_deg"])
+    assert k["yaw_100ms_deg"] == pytest.approx(np.degrees(w * 0.1), rel=1e-9)
+
+
+def test_the_ncap_barrier_loses_what_momentum_gives_it():
+    """The barrier's axis Delta-V at 150 ms against momentum: the struck car's Delta-V along the
+    barrier's axis times m_car / m_barrier, less what the tyres took from the car (the barrier
+    has no tyre forces). With the tyres switched off the two agree within 0.5 % (the barrier's
+    axis turns as it yaws, and its accelerometer turns with it)."""
+    scenario = sidecrash.Scenario.from_yaml(ROOT / "config" / "scenarios" / "fmvss214-mdb.yaml")
+    result = sidecrash.simulate(scenario.replace(**{"road.tyres": False, "occupant.enabled": False}))
+    k = sidetests.barrier_and_yaw_kinematics(result)
+    ts = result.timeseries
+    i = int(np.searchsorted(ts["t_s"].to_numpy(), 0.15 - 1e-9))
+    m_a = load_parameter_set("fmvss214-mdb")["vehicles"]["striking"]["mass_kg"]
+    psi_a0 = ts["psi_A_rad"].iloc[0]  # the barrier's axis at contact
+    v_car_along_axis = ts["vx_B_m_s"].iloc[i] * np.cos(psi_a0) + ts["vy_B_m_s"].iloc[i] * np.sin(psi_a0)
+    assert -k["barrier_delta_v_150ms_m_s"] == pytest.approx(v_car_along_axis * 1641.0 / m_a, rel=0.005)
 
 
 def test_accelerometer_crush_of_constant_pulses_in_closed_form():

@@ -58,6 +58,35 @@ tests:
         high: .inf
         source: "NHTSA tests 7517 and 8560: 'the closing speed along the MDB axis is still +0.6 m/s at 150 ms: no separation' (key rubble-camry)"
         note: "no separation within the 150 ms recorded"
+      v50_m_s:
+        low: 6.3
+        high: 6.4
+        source: "NHTSA tests 7517 and 8560: '50 | CG +6.3-6.4 m/s: the momentum exchange is essentially over' (key rubble-camry)"
+        note: "the struck car's lateral CG velocity at 50 ms itself (v50_over_peak is its ratio to the peak)"
+      barrier_delta_v_150ms_m_s:
+        low: -8.56
+        high: -8.15
+        source: "NHTSA tests 7517 and 8560: MDB Delta-V -8.56 / -8.15 m/s at 150 ms, from the MDB's CG accelerometer as read by a third party (key rubble-camry, camry-side-comparison.md sections 3 and 5)"
+        note: "the barrier's axis speed lost by 150 ms; a perfectly plastic pair with no tyre forces would lose v0 cos 27 deg m_car / (m_car + m_MDB) = 8.4 m/s (with 62.3 km/h, 1641 kg and 1362 kg), so the tests are close to plastic; a rebound makes the barrier lose more"
+      barrier_peak_decel_cfc60_g:
+        low: 18.0
+        high: 19.0
+        source: "NHTSA tests 7517 and 8560: MDB deceleration peak 18-19 g (key rubble-camry, camry-side-comparison.md sections 3 and 5)"
+        note: "the filter is not stated beside this figure (the source's sensor numbers are CFC 60); the model's channel is filtered CFC 60. On a rigid car the tests' first CG spike of 31.8-35.6 g at 6-7 ms would be a force of 510-570 kN, 38-43 g on the barrier: the car's spike is the floor's local response at its accelerometer, not the car's rigid-body acceleration"
+      t_barrier_peak_decel_cfc60_ms:
+        low: 27.0
+        high: 35.0
+        source: "NHTSA tests 7517 and 8560: MDB deceleration peak at 27-35 ms (key rubble-camry)"
+      yaw_100ms_deg:
+        low: 5.6
+        high: 10.4
+        source: "NHTSA tests 7517 and 8560: struck car's yaw 'about 8 deg by 100 ms' (nose toward the barrier), accelerometer-derived by a third party, +-30 % (key rubble-camry, camry-side-comparison.md section 3)"
+        note: "the range is 8 deg +- 30 %, the uncertainty the source gives"
+      yaw_150ms_deg:
+        low: 9.8
+        high: 19.5
+        source: "NHTSA tests 7517 and 8560: struck car's yaw '14-15 deg by 150 ms' (nose toward the barrier), +-30 % (key rubble-camry)"
+        note: "the range is 14 deg - 30 % to 15 deg + 30 %"
   iihs-side:
     description: IIHS side tests (original protocol, 1500 kg barrier at 50 km/h)
     quantities:
