@@ -299,6 +299,40 @@ targets:
     weight: 0.0
     required: false
     stage: structure
+  # The barrier's own accelerometer and the car's velocity at 50 ms (same two Camry tests,
+  # key rubble-camry), reported beside the fitted targets (weight 0; variant M of
+  # variants/sedan-2001.yaml fits them). On a rigid car the first CG spike above (31.8-35.6 g at
+  # 6-7 ms) would be a contact force of 510-570 kN, 38-43 g on the barrier, whose accelerometer
+  # peaks at 18-19 g at 27-35 ms: the spike is the floor's local response, and the two targets
+  # pull a rigid-body model apart (docs/calibration.md, "What the barrier's accelerometer says").
+  - name: ncap_barrier_peak_decel_cfc60_g
+    description: "the barrier's largest longitudinal CG deceleration, filtered CFC 60, NCAP MDB"
+    source: "NHTSA tests 7517 / 8560: MDB deceleration peak 18-19 g (key rubble-camry; the filter is not stated, CFC 60 taken)"
+    range: [18.0, 19.0]
+    weight: 0.0
+    required: false
+    stage: structure
+  - name: ncap_t_barrier_peak_decel_cfc60_ms
+    description: "time of the barrier's largest deceleration, NCAP MDB"
+    source: "NHTSA tests 7517 / 8560: MDB deceleration peak at 27-35 ms (key rubble-camry)"
+    range: [27.0, 35.0]
+    weight: 0.0
+    required: false
+    stage: structure
+  - name: ncap_barrier_delta_v_150ms_m_s
+    description: "the barrier's axis Delta-V at 150 ms (its CG accelerometer integrated), NCAP MDB"
+    source: "NHTSA tests 7517 / 8560: -8.56 / -8.15 m/s at 150 ms (key rubble-camry); a plastic pair without tyres loses 8.4 m/s"
+    range: [-8.56, -8.15]
+    weight: 0.0
+    required: false
+    stage: structure
+  - name: ncap_v50_m_s
+    description: "the struck car's lateral CG velocity at 50 ms, NCAP MDB"
+    source: "NHTSA tests 7517 / 8560: 'CG +6.3-6.4 m/s: the momentum exchange is essentially over' (key rubble-camry)"
+    range: [6.3, 6.4]
+    weight: 0.0
+    required: false
+    stage: structure
   - name: ncap_static_crush_mm
     description: "largest residual crush of the compartment zones, NCAP MDB"
     source: "NHTSA test 7517: 247 mm at H-point and 275 mm at mid-door (key rubble-camry); FMVSS 214 sedans p10 127 mm (key rubble-camry); target 127-275 mm"

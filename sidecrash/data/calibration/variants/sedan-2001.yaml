@@ -82,3 +82,13 @@ variants:
       ncap_first_peak_g: {weight: 0.0}
       ncap_first_peak_cfc60_g: {weight: 3.0}
       ncap_t_max_crush_accel_ms: {weight: 3.0}
+  - name: M
+    description: "the barrier's accelerometer and the car's velocity at 50 ms fitted (weight 3 and 1) instead of the car's unfiltered first spike, with the load paths' yield crush at 0.05 m"
+    parameters:
+      path_yield_crush_m: {initial: 0.05}
+    targets:
+      ncap_first_peak_g: {weight: 0.0}
+      ncap_barrier_peak_decel_cfc60_g: {weight: 3.0}
+      ncap_t_barrier_peak_decel_cfc60_ms: {weight: 3.0}
+      ncap_barrier_delta_v_150ms_m_s: {weight: 1.0}
+      ncap_v50_m_s: {weight: 1.0}
