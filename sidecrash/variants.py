@@ -49,7 +49,9 @@ VARIANTS_SCHEMA = schema.load_schema("calibration_variants")
 COMPARED_METRICS = (
     "ncap_first_peak_g", "ncap_first_peak_cfc60_g", "ncap_t_half_delta_v_ms", "ncap_v50_over_peak",
     "ncap_peak_delta_v_m_s", "ncap_t_separation_ms", "ncap_static_crush_mm", "ncap_t_max_crush_accel_ms",
-    "ncap_residual_crush_B4_mm", "iihs_b_pillar_to_seat_centreline_cm", "iihs_delta_v_B_kmh", "iihs_max_crush_cm",
+    "ncap_residual_crush_B4_mm", "ncap_v50_m_s", "ncap_barrier_peak_decel_cfc60_g",
+    "ncap_t_barrier_peak_decel_cfc60_ms", "ncap_barrier_delta_v_150ms_m_s", "ncap_yaw_150ms_deg",
+    "iihs_b_pillar_to_seat_centreline_cm", "iihs_delta_v_B_kmh", "iihs_max_crush_cm",
     "E_SI_example_kJ", "W_DB_B3_example_kJ", "W_DB_B5_example_kJ", "B3_over_B4_example",
     "restitution_30kmh", "restitution_60kmh", "restitution_drop_30_60kmh",
     "HIC36_ncap", "rib_deflection_ncap_mm", "abdominal_force_ncap_N", "pubic_force_ncap_N", "P_torso_AIS3_75kJ",
