@@ -26,18 +26,21 @@ paths through the struck zone) are solved once.
 Where a struck load path softens past its collapse, the split is marched irreversibly along d
 (:meth:`SeriesTable._irreversible_split <sidecrash.contact.SeriesTable._irreversible_split>`,
 the readable reference): :func:`irreversible_rows` is the same march with the same arithmetic
-(bit for bit, tested), cheaper in three ways: the zones' curves are sampled by compiled loops
+(bit for bit, tested), cheaper in four ways: the zones' curves are sampled by compiled loops
 (:func:`sample_curves`, the arithmetic of the numpy characteristics), each value of a curve
-that the march has already computed is kept instead of computed again, and the regula falsi of
+that the march has already computed is kept instead of computed again, the regula falsi of
 a step stops at its fixed point (when the next secant point is an end of the bracket, every
-further step repeats it: the result is the one of all steps).
+further step repeats it: the result is the one of all steps), and the pairs are marched
+together (:func:`march_into`: grid steps outside, pairs inside, so that the CPU overlaps the
+pairs' independent chains of divisions and loads, which one pair alone leaves waiting).
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
-__all__ = ["distinct_pairs", "tabulate_rows", "series_newton", "series_bisection", "sample_curves", "irreversible_rows", "march_split"]
+__all__ = ["distinct_pairs", "tabulate_rows", "series_newton", "series_bisection", "sample_curves", "irreversible_rows",
+           "march_split", "march_into"]
 
 _JIT = dict(cache=True, nogil=True)
 #: The helpers are inlined into their callers (numba IR inlining): no call, no reference
@@ -379,60 +382,197 @@ def _interp(tab, row, c, step):
     return tab[row, i] * (1.0 - w) + tab[row, i + 1] * w
 
 
-@numba.njit(**_JIT)
+@numba.njit(**_INLINE)
+def _lerp(flat, start, x, last):
+    """The value at x [grid steps] of a curve sampled on the grid, ``flat[start:]``, by linear
+    interpolation: the second half of :func:`_interp` (x = clip(c) / step computed by the caller,
+    ``last`` = n - 2). The index is clamped to [0, last] (for x >= 0, what :func:`_interp`
+    takes; x < 0 does not occur) and unsigned, which spares the negative-index wraparound;
+    int -> float of the index is exact, so w is :func:`_interp`'s bit for bit."""
+    j = np.uint64(max(min(int(x), last), 0))
+    w = x - j
+    p = start + j
+    return flat[p] * (1.0 - w) + flat[p + np.uint64(1)] * w
+
+
+#: Lanes of the vectorised stages of :func:`march_split` (8 float64 per AVX-512 register) [-].
+_LANES = 8
+
+
 def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     """The march of :meth:`SeriesTable._irreversible_split
     <sidecrash.contact.SeriesTable._irreversible_split>` (:func:`sidecrash.contact._march`), with
-    its arithmetic, computing each curve value once.
+    its arithmetic, computing each curve value once, all pairs interleaved
+    (:func:`march_into`, which writes into given rows).
 
-    At step i the bracket of c_A is [c, c + h] (c the last split, h the step of d). g(x) =
-    f_A(x) - f_B(d_i - x). If g(c) >= 0 the striking zone holds (f = f_B(d_i - c)); else if
-    g(c + h) <= 0 it crushes by h (f = f_A(c + h)); else regula falsi from the bracket. f_A(c)
-    is the last step's value (kept, not interpolated again), g(c + h) is needed only when
-    g(c) < 0, and the falsi stops where its next point x equals an end of the bracket (then
-    g(x) is that end's value, the bracket does not change and neither does any later step).
-    Returns (force [N/m], c_A [m]), one row per pair.
+    Parameters
+    ----------
+    d_m : ndarray (n,)
+        Grid of the combined crush d [m] (uniform, from 0).
+    step_m : float
+        Step of the curves' grid [m] (from 0).
+    fa_tab, fb_tab : ndarray (rows, n_grid)
+        f_A and f_B sampled on that grid [N/m], C order.
+    ia, ib : ndarray of int (n_pairs,)
+        Row of ``fa_tab`` and ``fb_tab`` of each pair.
+    f0, c0 : ndarray (n_pairs,)
+        Force [N/m] and c_A [m] at d = 0.
+    falsi_steps : int
+        Regula-falsi steps per grid step at most.
+
+    Returns
+    -------
+    force, c_a : ndarray (n_pairs, n)
+        f(d) [N/m] and c_A(d) [m] of each pair.
     """
+    n_pairs = ia.size
+    force, c_a = np.empty((n_pairs, d_m.size)), np.empty((n_pairs, d_m.size))
+    march_into(d_m, float(step_m), np.ascontiguousarray(fa_tab), np.ascontiguousarray(fb_tab),
+               np.ascontiguousarray(ia, dtype=np.int64), np.ascontiguousarray(ib, dtype=np.int64),
+               np.ascontiguousarray(f0, dtype=float), np.ascontiguousarray(c0, dtype=float), int(falsi_steps),
+               np.arange(n_pairs, dtype=np.int64), force, c_a)
+    return force, c_a
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_pair, force, c_a):
+    """The irreversible march of every distinct pair k written into ``force`` and ``c_a``: the
+    rows r with ``row_of_pair[r] == k`` (each computed once, at the first, and copied).
+
+    The per-pair arithmetic is :func:`sidecrash.contact._march`'s (so the bits are its bits):
+    at step i the bracket of c_A is [c, c + h] (c the last split, h the step of d) and
+    g(x) = f_A(x) - f_B(d_i - x); if g(c) >= 0 the striking zone holds (f = f_B(d_i - c)),
+    else if g(c + h) <= 0 it crushes by h (f = f_A(c + h)), else regula falsi from the bracket,
+    ending at the end of the smaller |g|. f_A(c) is the last step's value (kept, not
+    interpolated again), and the falsi stops where its next point x equals an end of the
+    bracket (then g(x) is that end's value and no later falsi step changes anything) or where
+    the reference's own test (g_b - g_a <= 0) stops it.
+
+    The schedule is not the reference's. Each pair's march is one serial chain of divisions,
+    dependent loads and compares (about 70 cycles of latency per falsi step), so the grid steps
+    are the outer loop and the pairs the inner one, with each pair's state in small arrays,
+    and every stage is a loop over the pairs: the independent pairs overlap in the CPU. At a
+    grid step: (1) for all pairs, the three curve coordinates (d_i - c, c + h, d_i - c) in grid
+    steps (the divisions, vectorised); (2) for all pairs, the three values and the decision
+    (hold, crush or falsi), the falsi pairs packed in front; (3) falsi rounds until no pair is
+    left: the next secant point and its two coordinates for every packed pair (vectorised,
+    padded to :data:`_LANES`), then the two values and the update of the bracket by selects,
+    not branches; (4) the result of each falsi pair. A pair that has stopped is carried along
+    by the later rounds of its step without change (its values are computed and dropped).
+    ``error_model="numpy"`` lets the division stages vectorise: no division by zero occurs
+    (step_m > 0 is checked; g_b - g_a > 0 in a falsi bracket, g_a < 0 <= g_b).
+
+    Parameters
+    ----------
+    d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps
+        As :func:`march_split` (``fa_tab``, ``fb_tab`` C-contiguous).
+    row_of_pair : ndarray of int (n_rows,)
+        The distinct pair (index into ``ia``) of each output row.
+    force, c_a : ndarray (n_rows, n)
+        Written: f(d) [N/m] and c_A(d) [m].
+    """
+    if not step_m > 0.0:
+        raise ZeroDivisionError("division by zero")  # what the reference's interpolation raises
     n_pairs, n = ia.size, d_m.size
-    out_f = np.empty((n_pairs, n))
-    out_c = np.empty((n_pairs, n))
+    lanes = (n_pairs + _LANES - 1) // _LANES * _LANES
+    n_grid = fa_tab.shape[1]
+    top = (n_grid - 1) * step_m
+    last = n_grid - 2
+    fa, fb = fa_tab.ravel(), fb_tab.ravel()
     h = d_m[1] - d_m[0]
+    first = np.full(n_pairs, -1, np.int64)
+    for r in range(row_of_pair.size):
+        if first[row_of_pair[r]] < 0:
+            first[row_of_pair[r]] = r
+    # Per pair (index k): the split c [m], f_A(c) [N/m], the start of its curves in fa / fb.
+    start_a, start_b = np.empty(n_pairs, np.uint64), np.empty(n_pairs, np.uint64)
+    c_now, fa_now = np.zeros(lanes), np.zeros(lanes)
+    x_lo, x_hi, x_hi_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    # Per packed falsi pair (index q): the bracket [a, b], g and f_A at its ends, the secant
+    # point m and its coordinates, the pair, whether it goes on.
+    a_m, b_m, g_a, g_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    fa_a, fa_b = np.zeros(lanes), np.zeros(lanes)
+    m_m, x_m, x_m_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    pair, going = np.zeros(lanes, np.int64), np.zeros(lanes, np.bool_)
+    sa, sb = np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64)
     for k in range(n_pairs):
-        ra, rb = ia[k], ib[k]
-        c = c0[k]
-        out_f[k, 0] = f0[k]
-        out_c[k, 0] = c
-        fa_c = _interp(fa_tab, ra, c, step_m)
-        for i in range(1, n):
-            di = d_m[i]
-            lo, hi = c, c + h
-            fb_lo = _interp(fb_tab, rb, di - lo, step_m)
-            g_lo = fa_c - fb_lo
-            if g_lo >= 0.0:
-                out_f[k, i] = fb_lo
-            else:
-                fa_hi = _interp(fa_tab, ra, hi, step_m)
-                g_hi = fa_hi - _interp(fb_tab, rb, di - hi, step_m)
-                if g_hi <= 0.0:
-                    c, fa_c = hi, fa_hi
-                else:
-                    a, b, ga, gb, fa_a, fa_b = lo, hi, g_lo, g_hi, fa_c, fa_hi
-                    for _ in range(falsi_steps):
-                        m = a - ga * (b - a) / (gb - ga)
-                        if m == a or m == b:  # the fixed point: g(m) is that end's value
-                            break
-                        fa_m = _interp(fa_tab, ra, m, step_m)
-                        gm = fa_m - _interp(fb_tab, rb, di - m, step_m)
-                        if gm < 0.0:
-                            a, ga, fa_a = m, gm, fa_m
-                        else:
-                            b, gb, fa_b = m, gm, fa_m
-                        if gb - ga <= 0.0:
-                            break
-                    if abs(ga) <= abs(gb):
-                        c, fa_c = a, fa_a
-                    else:
-                        c, fa_c = b, fa_b
-                out_f[k, i] = fa_c
-            out_c[k, i] = c
-    return out_f, out_c
+        start_a[k] = np.uint64(ia[k] * n_grid)
+        start_b[k] = np.uint64(ib[k] * n_grid)
+        c_now[k] = c0[k]
+        fa_now[k] = _lerp(fa, start_a[k], min(max(c0[k], 0.0), top) / step_m, last)
+        force[first[k], 0] = f0[k]
+        c_a[first[k], 0] = c0[k]
+    for i in range(1, n):
+        di = d_m[i]
+        for k in range(lanes):  # (1)
+            lo = c_now[k]
+            hi = lo + h
+            x_lo[k] = min(max(di - lo, 0.0), top) / step_m
+            x_hi[k] = min(max(hi, 0.0), top) / step_m
+            x_hi_b[k] = min(max(di - hi, 0.0), top) / step_m
+        n_falsi = 0
+        for k in range(n_pairs):  # (2)
+            lo = c_now[k]
+            hi = lo + h
+            fc = fa_now[k]
+            fb_lo = _lerp(fb, start_b[k], x_lo[k], last)
+            g_lo = fc - fb_lo
+            fa_hi = _lerp(fa, start_a[k], x_hi[k], last)
+            g_hi = fa_hi - _lerp(fb, start_b[k], x_hi_b[k], last)
+            hold = g_lo >= 0.0
+            crush = (not hold) & (g_hi <= 0.0)
+            # Written at the next free slot; kept (the slot taken) only for a falsi pair.
+            a_m[n_falsi], b_m[n_falsi], g_a[n_falsi], g_b[n_falsi] = lo, hi, g_lo, g_hi
+            fa_a[n_falsi], fa_b[n_falsi] = fc, fa_hi
+            pair[n_falsi], sa[n_falsi], sb[n_falsi], going[n_falsi] = k, start_a[k], start_b[k], True
+            n_falsi += 1 - int(hold | crush)
+            c = hi if crush else lo
+            c_now[k] = c
+            fa_now[k] = fa_hi if crush else fc
+            c_a[first[k], i] = c
+            force[first[k], i] = fb_lo if hold else fa_hi
+        if n_falsi == 0:
+            continue
+        padded = (n_falsi + _LANES - 1) // _LANES * _LANES
+        for _ in range(falsi_steps):  # (3)
+            for q in range(padded):
+                a, b, ga, gb = a_m[q], b_m[q], g_a[q], g_b[q]
+                m = a - ga * (b - a) / (gb - ga)
+                m_m[q] = m
+                x_m[q] = min(max(m, 0.0), top) / step_m
+                x_m_b[q] = min(max(di - m, 0.0), top) / step_m
+            n_going = 0
+            for q in range(n_falsi):
+                a, b, ga, gb, fa_lo, fa_up, m = a_m[q], b_m[q], g_a[q], g_b[q], fa_a[q], fa_b[q], m_m[q]
+                on = going[q] & (m != a) & (m != b)
+                fa_m = _lerp(fa, sa[q], x_m[q], last)
+                gm = fa_m - _lerp(fb, sb[q], x_m_b[q], last)
+                left = on & (gm < 0.0)
+                right = on & (not gm < 0.0)
+                ga = gm if left else ga
+                gb = gm if right else gb
+                a_m[q] = m if left else a
+                g_a[q] = ga
+                fa_a[q] = fa_m if left else fa_lo
+                b_m[q] = m if right else b
+                g_b[q] = gb
+                fa_b[q] = fa_m if right else fa_up
+                on = on & (not gb - ga <= 0.0)
+                going[q] = on
+                n_going += int(on)
+            if n_going == 0:
+                break
+        for q in range(n_falsi):  # (4)
+            k = pair[q]
+            use_a = abs(g_a[q]) <= abs(g_b[q])
+            c = a_m[q] if use_a else b_m[q]
+            f = fa_a[q] if use_a else fa_b[q]
+            c_now[k] = c
+            fa_now[k] = f
+            c_a[first[k], i] = c
+            force[first[k], i] = f
+    for r in range(row_of_pair.size):
+        k = row_of_pair[r]
+        if first[k] != r:
+            force[r, :] = force[first[k], :]
+            c_a[r, :] = c_a[first[k], :]

@@ -210,3 +210,66 @@ def test_the_compiled_march_is_the_reference_march_for_varied_load_paths():
             fast, ref = SeriesTable.tabulate(striking, side), SeriesTable.reference(striking, side)
             assert np.array_equal(fast.c_a_m, ref.c_a_m)
             assert np.array_equal(fast.force_N_per_m, ref.force_N_per_m)
+
+
+def _march_inputs(params: str):
+    """The march's inputs for a parameter set, as SeriesTable.tabulate builds them: the depth grid,
+    the curves sampled 8 times finer, the distinct pairs and the split at d = 0."""
+    from sidecrash.contact import _series_setup
+    from sidecrash.seriestable import distinct_pairs, sample_curves
+
+    striking, struck = _cars(params)
+    d, engaged, eta = _series_setup(striking, struck)
+    grid = np.linspace(0.0, d[-1], 8 * (d.size - 1) + 1)
+    fa, fb = sample_curves(striking, struck, grid, engaged, eta)
+    _, ia, ib = distinct_pairs(striking, struck)
+    return d, float(grid[1] - grid[0]), fa, fb, ia, ib
+
+
+@pytest.mark.parametrize("params", ["sedan-2001", "fmvss214-mdb", "suv", "van-3500"])
+def test_the_interleaved_march_is_the_per_pair_march_bit_for_bit(params):
+    # march_split marches all pairs at once (grid steps outside, pairs inside, falsi rounds with
+    # selects); contact._march marches one pair after the other. The same operations on the same
+    # numbers for each pair: the same bits, for any set of pairs (one; a count that is not a
+    # multiple of the vector lanes; repeated pairs; another order), any start and any cap on the
+    # falsi steps (a cap of 1 or 2 stops pairs before their fixed point). fmvss214-mdb has many
+    # steps where a zone holds or crushes by a whole step.
+    from sidecrash.contact import _compiled_march
+    from sidecrash.seriestable import march_split
+
+    d, step, fa, fb, ia, ib = _march_inputs(params)
+    reference = _compiled_march()
+    n = ia.size
+    selections = [np.arange(n), np.arange(1), np.arange(min(9, n)), np.arange(n)[::-1],
+                  np.concatenate([np.arange(n), np.arange(n)])]
+    for sel in selections:
+        for falsi_steps, c0 in ((6, 0.0), (1, 0.0), (2, 0.003)):
+            a, b = np.ascontiguousarray(ia[sel]), np.ascontiguousarray(ib[sel])
+            c_start = np.full(sel.size, c0)
+            f_start = fa[a, 0].copy()
+            fast = march_split(d, step, fa, fb, a, b, f_start, c_start, falsi_steps)
+            ref = reference(d, step, fa, fb, a, b, f_start, c_start, falsi_steps)
+            assert np.array_equal(fast[0], ref[0]) and np.array_equal(fast[1], ref[1])
+
+
+def test_the_march_writes_each_distinct_pair_once_into_its_rows():
+    # march_into writes the rows of every pair that shares a distinct pair's march: the same
+    # rows as march_split's, indexed by the pairs.
+    from sidecrash.seriestable import march_into, march_split
+
+    d, step, fa, fb, ia, ib = _march_inputs("sedan-2001")
+    f0, c0 = np.ascontiguousarray(fa[ia, 0]), np.zeros(ia.size)
+    row_of_pair = np.array([3, 0, 0, 1, 2, 3, 3] + list(range(4, ia.size)), dtype=np.int64)
+    force, c_a = np.full((row_of_pair.size, d.size), np.nan), np.full((row_of_pair.size, d.size), np.nan)
+    march_into(d, step, fa, fb, ia, ib, f0, c0, 6, row_of_pair, force, c_a)
+    f, c = march_split(d, step, fa, fb, ia, ib, f0, c0, 6)
+    assert np.array_equal(force, f[row_of_pair]) and np.array_equal(c_a, c[row_of_pair])
+
+
+def test_the_march_rejects_a_grid_without_steps():
+    # The reference's interpolation divides by the grid step: a zero step is its ZeroDivisionError.
+    from sidecrash.seriestable import march_split
+
+    d, step, fa, fb, ia, ib = _march_inputs("sedan-2001")
+    with pytest.raises(ZeroDivisionError):
+        march_split(d, 0.0, fa, fb, ia, ib, np.zeros(ia.size), np.zeros(ia.size), 6)
