@@ -383,15 +383,20 @@ def _interp(tab, row, c, step):
 
 
 @numba.njit(**_INLINE)
-def _lerp(flat, start, x, last):
-    """The value at x [grid steps] of a curve sampled on the grid, ``flat[start:]``, by linear
-    interpolation: the second half of :func:`_interp` (x = clip(c) / step computed by the caller,
-    ``last`` = n - 2). The index is clamped to [0, last] (for x >= 0, what :func:`_interp`
-    takes; x < 0 does not occur) and unsigned, which spares the negative-index wraparound;
-    int -> float of the index is exact, so w is :func:`_interp`'s bit for bit."""
-    j = np.uint64(max(min(int(x), last), 0))
-    w = x - j
-    p = start + j
+def _grid_point(x, start, last):
+    """Where a curve sampled on the grid is read for :func:`_interp` at x = clip(c) / step
+    [grid steps]: the index of the left sample in the flat table (``start`` the curve's first,
+    ``last`` = n - 2) and the weight w = x - i of the right one. The index is clamped to
+    [0, last] (for x >= 0, :func:`_interp`'s min(int(x), n - 2)) and unsigned (no
+    negative-index wraparound when it is read); int -> float of it is exact, so w is
+    :func:`_interp`'s bit for bit."""
+    i = max(min(int(x), last), 0)
+    return np.uint64(start + i), x - i
+
+
+@numba.njit(**_INLINE)
+def _read(flat, p, w):
+    """The value at ``flat[p]`` + w steps [N/m]: the last operation of :func:`_interp`."""
     return flat[p] * (1.0 - w) + flat[p + np.uint64(1)] * w
 
 
@@ -448,19 +453,27 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
     bracket (then g(x) is that end's value and no later falsi step changes anything) or where
     the reference's own test (g_b - g_a <= 0) stops it.
 
-    The schedule is not the reference's. Each pair's march is one serial chain of divisions,
-    dependent loads and compares (about 70 cycles of latency per falsi step), so the grid steps
-    are the outer loop and the pairs the inner one, with each pair's state in small arrays,
-    and every stage is a loop over the pairs: the independent pairs overlap in the CPU. At a
-    grid step: (1) for all pairs, the three curve coordinates (d_i - c, c + h, d_i - c) in grid
-    steps (the divisions, vectorised); (2) for all pairs, the three values and the decision
-    (hold, crush or falsi), the falsi pairs packed in front; (3) falsi rounds until no pair is
-    left: the next secant point and its two coordinates for every packed pair (vectorised,
-    padded to :data:`_LANES`), then the two values and the update of the bracket by selects,
-    not branches; (4) the result of each falsi pair. A pair that has stopped is carried along
-    by the later rounds of its step without change (its values are computed and dropped).
-    ``error_model="numpy"`` lets the division stages vectorise: no division by zero occurs
-    (step_m > 0 is checked; g_b - g_a > 0 in a falsi bracket, g_a < 0 <= g_b).
+    The schedule is not the reference's. One pair's march is a serial chain of divisions,
+    float-int conversions, dependent loads and compares (about 70 cycles of latency per falsi
+    step, which the CPU mostly waits for), so here the grid steps are the outer loop and the
+    pairs the inner one, each pair's state in small arrays (one lane per pair, padded to
+    :data:`_LANES`), and every stage is a loop over the pairs, so that the independent pairs
+    overlap. The stages of a grid step:
+
+    1. for all lanes (vectorised): the three points d_i - c, c + h, d_i - c - h in grid steps
+       (the divisions), their table indices and weights (:func:`_grid_point`);
+    2. for the pairs: the three interpolations (:func:`_read`, table reads);
+    3. for all lanes (vectorised): hold, crush or falsi, and the falsi bracket;
+    4. falsi rounds while a pair goes on, at most ``falsi_steps``: for all lanes the next
+       secant point, its two points and their indices and weights (vectorised); for the pairs
+       that go on, f_A and g there (the table reads); for all lanes the bracket's update, by
+       selects (a pair that has stopped keeps its bracket);
+    5. for all lanes the falsi result, and the outputs.
+
+    Lanes of pairs that are not in the falsi (and the padding) compute values that are not
+    used; their table indices stay in range. ``error_model="numpy"`` lets the division stages
+    vectorise; no division by zero occurs (step_m > 0 is checked; g_b - g_a > 0 in a falsi
+    bracket, g_a < 0 <= g_b).
 
     Parameters
     ----------
@@ -484,93 +497,104 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
     for r in range(row_of_pair.size):
         if first[row_of_pair[r]] < 0:
             first[row_of_pair[r]] = r
-    # Per pair (index k): the split c [m], f_A(c) [N/m], the start of its curves in fa / fb.
-    start_a, start_b = np.empty(n_pairs, np.uint64), np.empty(n_pairs, np.uint64)
-    c_now, fa_now = np.zeros(lanes), np.zeros(lanes)
-    x_lo, x_hi, x_hi_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    # Per packed falsi pair (index q): the bracket [a, b], g and f_A at its ends, the secant
-    # point m and its coordinates, the pair, whether it goes on.
+    # Per lane: the start of the pair's curves in fa and fb; the split c [m], f_A(c) [N/m]
+    # and the output f [N/m] of the step.
+    start_a, start_b = np.zeros(lanes, np.int64), np.zeros(lanes, np.int64)
+    c_now, fa_now, f_out = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    # Table indices and weights of the points read (stage 1: three, stage 4: two).
+    p0, p1, p2 = np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64)
+    w0, w1, w2 = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    v0, v1, v2 = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    # The falsi bracket [a, b], g and f_A at its ends, the secant point m, f_A(m) and g(m).
     a_m, b_m, g_a, g_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
     fa_a, fa_b = np.zeros(lanes), np.zeros(lanes)
-    m_m, x_m, x_m_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    pair, going = np.zeros(lanes, np.int64), np.zeros(lanes, np.bool_)
-    sa, sb = np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64)
+    m_m, fa_m, g_m = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
+    falsi, going = np.zeros(lanes, np.bool_), np.zeros(lanes, np.bool_)
+    todo = np.zeros(lanes, np.uint64)  # the pairs that go on
     for k in range(n_pairs):
-        start_a[k] = np.uint64(ia[k] * n_grid)
-        start_b[k] = np.uint64(ib[k] * n_grid)
+        start_a[k], start_b[k] = ia[k] * n_grid, ib[k] * n_grid
         c_now[k] = c0[k]
-        fa_now[k] = _lerp(fa, start_a[k], min(max(c0[k], 0.0), top) / step_m, last)
+        p, w = _grid_point(min(max(c0[k], 0.0), top) / step_m, start_a[k], last)
+        fa_now[k] = _read(fa, p, w)
         force[first[k], 0] = f0[k]
         c_a[first[k], 0] = c0[k]
     for i in range(1, n):
         di = d_m[i]
-        for k in range(lanes):  # (1)
+        for k in range(lanes):  # 1
             lo = c_now[k]
             hi = lo + h
-            x_lo[k] = min(max(di - lo, 0.0), top) / step_m
-            x_hi[k] = min(max(hi, 0.0), top) / step_m
-            x_hi_b[k] = min(max(di - hi, 0.0), top) / step_m
-        n_falsi = 0
-        for k in range(n_pairs):  # (2)
+            p0[k], w0[k] = _grid_point(min(max(di - lo, 0.0), top) / step_m, start_b[k], last)
+            p1[k], w1[k] = _grid_point(min(max(hi, 0.0), top) / step_m, start_a[k], last)
+            p2[k], w2[k] = _grid_point(min(max(di - hi, 0.0), top) / step_m, start_b[k], last)
+        for k in range(n_pairs):  # 2
+            v0[k] = _read(fb, p0[k], w0[k])  # f_B(d_i - c)
+            v1[k] = _read(fa, p1[k], w1[k])  # f_A(c + h)
+            v2[k] = _read(fb, p2[k], w2[k])  # f_B(d_i - c - h)
+        for k in range(lanes):  # 3
             lo = c_now[k]
             hi = lo + h
-            fc = fa_now[k]
-            fb_lo = _lerp(fb, start_b[k], x_lo[k], last)
+            fc, fb_lo, fa_hi = fa_now[k], v0[k], v1[k]
             g_lo = fc - fb_lo
-            fa_hi = _lerp(fa, start_a[k], x_hi[k], last)
-            g_hi = fa_hi - _lerp(fb, start_b[k], x_hi_b[k], last)
+            g_hi = fa_hi - v2[k]
             hold = g_lo >= 0.0
             crush = (not hold) & (g_hi <= 0.0)
-            # Written at the next free slot; kept (the slot taken) only for a falsi pair.
-            a_m[n_falsi], b_m[n_falsi], g_a[n_falsi], g_b[n_falsi] = lo, hi, g_lo, g_hi
-            fa_a[n_falsi], fa_b[n_falsi] = fc, fa_hi
-            pair[n_falsi], sa[n_falsi], sb[n_falsi], going[n_falsi] = k, start_a[k], start_b[k], True
-            n_falsi += 1 - int(hold | crush)
-            c = hi if crush else lo
-            c_now[k] = c
+            a_m[k], b_m[k], g_a[k], g_b[k], fa_a[k], fa_b[k] = lo, hi, g_lo, g_hi, fc, fa_hi
+            on = not (hold | crush)
+            falsi[k] = on
+            going[k] = on
+            c_now[k] = hi if crush else lo
             fa_now[k] = fa_hi if crush else fc
-            c_a[first[k], i] = c
-            force[first[k], i] = fb_lo if hold else fa_hi
-        if n_falsi == 0:
-            continue
-        padded = (n_falsi + _LANES - 1) // _LANES * _LANES
-        for _ in range(falsi_steps):  # (3)
-            for q in range(padded):
-                a, b, ga, gb = a_m[q], b_m[q], g_a[q], g_b[q]
-                m = a - ga * (b - a) / (gb - ga)
-                m_m[q] = m
-                x_m[q] = min(max(m, 0.0), top) / step_m
-                x_m_b[q] = min(max(di - m, 0.0), top) / step_m
-            n_going = 0
-            for q in range(n_falsi):
-                a, b, ga, gb, fa_lo, fa_up, m = a_m[q], b_m[q], g_a[q], g_b[q], fa_a[q], fa_b[q], m_m[q]
-                on = going[q] & (m != a) & (m != b)
-                fa_m = _lerp(fa, sa[q], x_m[q], last)
-                gm = fa_m - _lerp(fb, sb[q], x_m_b[q], last)
-                left = on & (gm < 0.0)
-                right = on & (not gm < 0.0)
-                ga = gm if left else ga
-                gb = gm if right else gb
-                a_m[q] = m if left else a
-                g_a[q] = ga
-                fa_a[q] = fa_m if left else fa_lo
-                b_m[q] = m if right else b
-                g_b[q] = gb
-                fa_b[q] = fa_m if right else fa_up
-                on = on & (not gb - ga <= 0.0)
-                going[q] = on
-                n_going += int(on)
-            if n_going == 0:
-                break
-        for q in range(n_falsi):  # (4)
-            k = pair[q]
-            use_a = abs(g_a[q]) <= abs(g_b[q])
-            c = a_m[q] if use_a else b_m[q]
-            f = fa_a[q] if use_a else fa_b[q]
-            c_now[k] = c
-            fa_now[k] = f
-            c_a[first[k], i] = c
-            force[first[k], i] = f
+            f_out[k] = fb_lo if hold else fa_hi
+        n_todo = 0
+        for k in range(n_pairs):
+            todo[n_todo] = np.uint64(k)
+            n_todo += int(going[k])
+        if n_todo > 0:
+            for _ in range(falsi_steps):  # 4
+                for k in range(lanes):
+                    a, b, ga, gb = a_m[k], b_m[k], g_a[k], g_b[k]
+                    m = a - ga * (b - a) / (gb - ga)
+                    m_m[k] = m
+                    p1[k], w1[k] = _grid_point(min(max(m, 0.0), top) / step_m, start_a[k], last)
+                    p2[k], w2[k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start_b[k], last)
+                for q in range(n_todo):
+                    k = todo[q]
+                    fm = _read(fa, p1[k], w1[k])
+                    fa_m[k] = fm
+                    g_m[k] = fm - _read(fb, p2[k], w2[k])
+                for k in range(lanes):
+                    a, b, ga, gb, m, gm, fm = a_m[k], b_m[k], g_a[k], g_b[k], m_m[k], g_m[k], fa_m[k]
+                    f_a, f_b = fa_a[k], fa_b[k]
+                    on = going[k] & (m != a) & (m != b)
+                    left = on & (gm < 0.0)
+                    right = on & (not gm < 0.0)
+                    ga = gm if left else ga
+                    gb = gm if right else gb
+                    a_m[k] = m if left else a
+                    g_a[k] = ga
+                    fa_a[k] = fm if left else f_a
+                    b_m[k] = m if right else b
+                    g_b[k] = gb
+                    fa_b[k] = fm if right else f_b
+                    going[k] = on & (not gb - ga <= 0.0)
+                n_todo = 0
+                for k in range(n_pairs):
+                    todo[n_todo] = np.uint64(k)
+                    n_todo += int(going[k])
+                if n_todo == 0:
+                    break
+            for k in range(lanes):  # 5
+                ga, gb, a, b, f_a, f_b = g_a[k], g_b[k], a_m[k], b_m[k], fa_a[k], fa_b[k]
+                c_old, fc_old, f_old, on = c_now[k], fa_now[k], f_out[k], falsi[k]
+                use_a = abs(ga) <= abs(gb)
+                c = a if use_a else b
+                f = f_a if use_a else f_b
+                c_now[k] = c if on else c_old
+                fa_now[k] = f if on else fc_old
+                f_out[k] = f if on else f_old
+        for k in range(n_pairs):
+            c_a[first[k], i] = c_now[k]
+            force[first[k], i] = f_out[k]
     for r in range(row_of_pair.size):
         k = row_of_pair[r]
         if first[k] != r:
