@@ -36,6 +36,8 @@ pairs' independent chains of divisions and loads, which one pair alone leaves wa
 """
 from __future__ import annotations
 
+import threading
+
 import numba
 import numpy as np
 
@@ -74,7 +76,7 @@ def distinct_pairs(striking, struck) -> tuple[np.ndarray, np.ndarray, np.ndarray
               + tuple(z.name in p.zones for p in struck.load_paths) for z in struck.zones]
     rows: dict[tuple, int] = {}
     row_of_pair = np.array([rows.setdefault((a, b), len(rows)) for a in keys_a for b in keys_b], dtype=np.int64)
-    first = np.array([int(np.argmax(row_of_pair == n)) for n in range(len(rows))], dtype=np.int64)
+    first = np.unique(row_of_pair, return_index=True)[1].astype(np.int64)  # rows are numbered as first met
     return row_of_pair, first // len(keys_b), first % len(keys_b)
 
 
@@ -294,6 +296,15 @@ def sample_curves(striking, struck, grid_m: np.ndarray, engaged_m, eta):
     eta : mapping
         Engagement of each struck load path [-], by name.
     """
+    fa = np.empty((len(striking.zones), grid_m.size))
+    fb = np.empty((len(struck.zones), grid_m.size))
+    _sample_into(striking, struck, grid_m, engaged_m, eta, range(len(striking.zones)), range(len(struck.zones)), fa, fb)
+    return fa, fb
+
+
+def _sample_into(striking, struck, grid_m: np.ndarray, engaged_m, eta, zones_a, zones_b, fa, fb) -> None:
+    """:func:`sample_curves` of the striking zones ``zones_a`` into the rows of ``fa`` and of
+    the struck zones ``zones_b`` into the rows of ``fb`` (zone indices, in row order) [N/m]."""
     face = np.array([[layer.strength_Pa * h, layer.offset_m] for layer, h in zip(striking.face_layers, engaged_m)],
                     dtype=float).reshape(-1, 2)
     paths = []
@@ -303,15 +314,14 @@ def sample_curves(striking, struck, grid_m: np.ndarray, engaged_m, eta):
         paths.append((eta[p.name], p.stiffness_N_per_m2, p.collapse_N_per_m, float(soft), c_y, p.residual_fraction,
                       p.softening_crush_m))
     paths = np.array(paths, dtype=float).reshape(-1, 7)
-    fa = np.empty((len(striking.zones), grid_m.size))
-    fb = np.empty((len(struck.zones), grid_m.size))
-    for r, z in enumerate(striking.zones):
+    for row, r in enumerate(zones_a):
+        z = striking.zones[r]
         _striking_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, face,
-                        float(striking.face_ramp_m), fa[r])
-    for s, z in enumerate(struck.zones):
+                        float(striking.face_ramp_m), fa[row])
+    for row, s in enumerate(zones_b):
+        z = struck.zones[s]
         member = np.array([z.name in p.zones for p in struck.load_paths], dtype=np.bool_)
-        _struck_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, paths, member, fb[s])
-    return fa, fb
+        _struck_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, paths, member, fb[row])
 
 
 @numba.njit(**_JIT)
@@ -360,15 +370,74 @@ def irreversible_rows(striking, struck, d_m: np.ndarray, engaged_m, eta, falsi_s
     """The irreversible series split of every zone pair (rows r * n_B + s): force [N/m] and
     c_A [m], equal bit for bit to :meth:`SeriesTable._irreversible_split
     <sidecrash.contact.SeriesTable._irreversible_split>` (its grid 8 times finer than d, its
-    march: :func:`march_split`); pairs of zones with the same characteristics are marched once."""
-    grid = np.linspace(0.0, d_m[-1], 8 * (d_m.size - 1) + 1)
-    fa_tab, fb_tab = sample_curves(striking, struck, grid, engaged_m, eta)
-    # Zones with the same characteristics have the same curve (the march is deterministic, so
-    # sharing a run changes no bit; the reference compares the sampled curves themselves).
-    pair_of, ia, ib = distinct_pairs(striking, struck)
-    f, c = march_split(np.ascontiguousarray(d_m), float(grid[1] - grid[0]), fa_tab, fb_tab, ia, ib,
-                       np.ascontiguousarray(fa_tab[ia, 0]), np.zeros(ia.size), int(falsi_steps))
-    return f[pair_of], c[pair_of]
+    march: :func:`march_into`).
+
+    Pairs of zones with the same characteristics (:func:`distinct_pairs`) are marched once, into
+    all their rows; only the curves of the zones in the distinct pairs are sampled (zones with
+    the same characteristics have the same curve; the march is deterministic, so sharing a run
+    changes no bit). The sampled curves (about 2.6 MB for 10 curves of 32001 points) go into a
+    work array of the calling thread that is kept between calls, as is the fine grid of the
+    last depth range (:func:`_work`, :func:`_fine_grid`): a new array of that size costs a page
+    fault per 4 KiB when first written, about 3 us each on the virtual machine of the timings.
+    The returned force and c_A rows are new, the two halves (views) of one (2, n_pairs, n)
+    array: in a loop of tabulations glibc's malloc reuses one block of that size, where it
+    mapped and faulted in two separate blocks of half the size anew at every call (about
+    550 faults per call, measured). The first table of a process, or one that is kept while
+    the next is built, still takes those faults.
+
+    Parameters
+    ----------
+    striking, struck : Vehicle
+    d_m : ndarray (n,)
+        Grid of the combined crush d [m], from 0, uniform.
+    engaged_m : sequence of float
+        Engaged height of each of the striking car's face layers [m].
+    eta : mapping
+        Engagement eta_j [-] of each of the struck car's load paths, by name.
+    falsi_steps : int
+        Regula-falsi steps per grid step at most.
+
+    Returns
+    -------
+    force, c_a : ndarray (n_A n_B, n)
+        f(d) [N/m] and c_A(d) [m] of every pair (C-contiguous views of one array).
+    """
+    d_m = np.ascontiguousarray(d_m, dtype=float)
+    grid = _fine_grid(float(d_m[-1]), 8 * (d_m.size - 1) + 1)
+    pair_of, pair_a, pair_b = distinct_pairs(striking, struck)
+    zones_a, ia = np.unique(pair_a, return_inverse=True)
+    zones_b, ib = np.unique(pair_b, return_inverse=True)
+    work = _work(zones_a.size + zones_b.size, grid.size)
+    fa_tab, fb_tab = work[:zones_a.size], work[zones_a.size:]
+    _sample_into(striking, struck, grid, engaged_m, eta, zones_a, zones_b, fa_tab, fb_tab)
+    ia, ib = ia.astype(np.int64).ravel(), ib.astype(np.int64).ravel()
+    force, c_a = np.empty((2, pair_of.size, d_m.size))
+    march_into(d_m, float(grid[1] - grid[0]), fa_tab, fb_tab, ia, ib, np.ascontiguousarray(fa_tab[ia, 0]),
+               np.zeros(ia.size), int(falsi_steps), pair_of, force, c_a)
+    return force, c_a
+
+
+#: Work arrays of :func:`irreversible_rows`, one set per thread (:func:`_work`, :func:`_fine_grid`).
+_SCRATCH = threading.local()
+
+
+def _work(rows: int, n: int) -> np.ndarray:
+    """A (rows, n) float64 array of this thread for the sampled curves, kept (and grown when
+    needed) between calls; its values are left from the last use and are overwritten."""
+    buf = getattr(_SCRATCH, "work", None)
+    if buf is None or buf.size < rows * n:
+        buf = _SCRATCH.work = np.empty(rows * n)
+    return buf[:rows * n].reshape(rows, n)
+
+
+def _fine_grid(end_m: float, n: int) -> np.ndarray:
+    """``np.linspace(0.0, end_m, n)`` [m], the last one of this thread kept (read only)."""
+    key = (end_m, n)
+    if getattr(_SCRATCH, "grid_key", None) != key:
+        _SCRATCH.grid = np.linspace(0.0, end_m, n)
+        _SCRATCH.grid.flags.writeable = False
+        _SCRATCH.grid_key = key
+    return _SCRATCH.grid
 
 
 @numba.njit(**_INLINE)

@@ -273,3 +273,24 @@ def test_the_march_rejects_a_grid_without_steps():
     d, step, fa, fb, ia, ib = _march_inputs("sedan-2001")
     with pytest.raises(ZeroDivisionError):
         march_split(d, 0.0, fa, fb, ia, ib, np.zeros(ia.size), np.zeros(ia.size), 6)
+
+
+def test_the_marched_tables_do_not_depend_on_what_was_tabulated_before_or_beside():
+    # irreversible_rows keeps its work arrays (the sampled curves, the fine grid) per thread
+    # between calls: a table is the same whatever was tabulated before it in the thread, and in
+    # threads at once (the compiled loops release the GIL).
+    from concurrent.futures import ThreadPoolExecutor
+
+    sets = ("sedan-2001", "fmvss214-mdb", "suv", "pickup")
+    cars = {p: _cars(p) for p in sets}
+    alone = {p: SeriesTable.tabulate(*cars[p]) for p in sets}
+
+    def same(p, table):
+        return (np.array_equal(table.force_N_per_m, alone[p].force_N_per_m)
+                and np.array_equal(table.c_a_m, alone[p].c_a_m))
+
+    for p in sets[::-1] + sets:
+        assert same(p, SeriesTable.tabulate(*cars[p]))
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        tables = list(pool.map(lambda p: SeriesTable.tabulate(*cars[p]), sets * 3))
+    assert all(same(p, t) for p, t in zip(sets * 3, tables))
