@@ -145,8 +145,9 @@ class SeriesTable:
         characteristics share their rows. Where a struck load path softens past its collapse,
         the split is then marched irreversibly along d as in :meth:`reference`
         (:meth:`_irreversible_split`), compiled (:func:`sidecrash.seriestable.irreversible_rows`:
-        the same march bit for bit, in about 60 % of the numpy march's CPU; timings in the
-        README, Performance).
+        the same march bit for bit, all pairs marched together, in a tenth to a fifth of
+        :meth:`reference`'s CPU, a quarter for the faced FMVSS 214 barrier; measured in loops of
+        tabulations on a shared 2-core virtual machine, the range that of the load beside).
         """
         from .seriestable import irreversible_rows, tabulate_rows
 
