@@ -32,7 +32,8 @@ that the march has already computed is kept instead of computed again, the regul
 a step stops at its fixed point (when the next secant point is an end of the bracket, every
 further step repeats it: the result is the one of all steps), and the pairs are marched
 together (:func:`march_into`: grid steps outside, pairs inside, so that the CPU overlaps the
-pairs' independent chains of divisions and loads, which one pair alone leaves waiting).
+pairs' independent chains of divisions and loads, which one pair alone leaves waiting). Only
+the curves of the zones in distinct pairs are sampled, into a work array kept per thread.
 """
 from __future__ import annotations
 
@@ -441,42 +442,37 @@ def _fine_grid(end_m: float, n: int) -> np.ndarray:
 
 
 @numba.njit(**_INLINE)
-def _interp(tab, row, c, step):
-    """Linear interpolation of ``tab[row]`` sampled every ``step`` from 0 at c (clipped) [N/m]
-    (the arithmetic of :func:`sidecrash.contact._interp`)."""
-    n = tab.shape[1]
-    x = min(max(c, 0.0), (n - 1) * step) / step
-    i = min(int(x), n - 2)
-    w = x - i
-    return tab[row, i] * (1.0 - w) + tab[row, i + 1] * w
-
-
-@numba.njit(**_INLINE)
 def _grid_point(x, start, last):
-    """Where a curve sampled on the grid is read for :func:`_interp` at x = clip(c) / step
-    [grid steps]: the index of the left sample in the flat table (``start`` the curve's first,
-    ``last`` = n - 2) and the weight w = x - i of the right one. The index is clamped to
-    [0, last] (for x >= 0, :func:`_interp`'s min(int(x), n - 2)) and unsigned (no
-    negative-index wraparound when it is read); int -> float of it is exact, so w is
-    :func:`_interp`'s bit for bit."""
-    i = max(min(int(x), last), 0)
+    """Where :func:`sidecrash.contact._interp`, the reference's interpolation, reads a curve
+    sampled on the grid at x = clip(c) / step [grid steps]: the index of the left sample in the
+    flat table (``start`` the curve's first, ``last`` = n - 2) and the weight w = x - i of the
+    right one. For x >= 0 the index is the reference's min(int(x), n - 2) (clamping before the
+    truncation gives the same integer, and a NaN, in a lane whose value is not used, gives 0
+    instead of an undefined conversion); it is unsigned (no negative-index wraparound when it
+    is read); int -> float of it is exact, so w is the reference's bit for bit."""
+    i = int(min(max(0.0, x), float(last)))
     return np.uint64(start + i), x - i
 
 
 @numba.njit(**_INLINE)
 def _read(flat, p, w):
-    """The value at ``flat[p]`` + w steps [N/m]: the last operation of :func:`_interp`."""
+    """The value at ``flat[p]`` + w steps [N/m]: the last operation of
+    :func:`sidecrash.contact._interp`."""
     return flat[p] * (1.0 - w) + flat[p + np.uint64(1)] * w
 
 
-#: Lanes of the vectorised stages of :func:`march_split` (8 float64 per AVX-512 register) [-].
-_LANES = 8
+#: Lanes of the vectorised stages of :func:`march_into`: pairs marched at once, at most; the
+#: rows of its state arrays are this long (a constant: the rows' distances are then known to
+#: the compiler, which vectorises the stages without run-time overlap checks) [-].
+_LANES = 32
+#: Lanes of one vector register (8 float64 with AVX-512); a batch of pairs is padded to it [-].
+_VECTOR = 8
 
 
 def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     """The march of :meth:`SeriesTable._irreversible_split
     <sidecrash.contact.SeriesTable._irreversible_split>` (:func:`sidecrash.contact._march`), with
-    its arithmetic, computing each curve value once, all pairs interleaved
+    its arithmetic, computing each curve value once, the pairs marched together
     (:func:`march_into`, which writes into given rows).
 
     Parameters
@@ -486,7 +482,7 @@ def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     step_m : float
         Step of the curves' grid [m] (from 0).
     fa_tab, fb_tab : ndarray (rows, n_grid)
-        f_A and f_B sampled on that grid [N/m], C order.
+        f_A and f_B sampled on that grid [N/m].
     ia, ib : ndarray of int (n_pairs,)
         Row of ``fa_tab`` and ``fb_tab`` of each pair.
     f0, c0 : ndarray (n_pairs,)
@@ -501,10 +497,10 @@ def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     """
     n_pairs = ia.size
     force, c_a = np.empty((n_pairs, d_m.size)), np.empty((n_pairs, d_m.size))
-    march_into(d_m, float(step_m), np.ascontiguousarray(fa_tab), np.ascontiguousarray(fb_tab),
-               np.ascontiguousarray(ia, dtype=np.int64), np.ascontiguousarray(ib, dtype=np.int64),
-               np.ascontiguousarray(f0, dtype=float), np.ascontiguousarray(c0, dtype=float), int(falsi_steps),
-               np.arange(n_pairs, dtype=np.int64), force, c_a)
+    march_into(np.ascontiguousarray(d_m, dtype=float), float(step_m), np.ascontiguousarray(fa_tab, dtype=float),
+               np.ascontiguousarray(fb_tab, dtype=float), np.ascontiguousarray(ia, dtype=np.int64),
+               np.ascontiguousarray(ib, dtype=np.int64), np.ascontiguousarray(f0, dtype=float),
+               np.ascontiguousarray(c0, dtype=float), int(falsi_steps), np.arange(n_pairs, dtype=np.int64), force, c_a)
     return force, c_a
 
 
@@ -524,25 +520,29 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
 
     The schedule is not the reference's. One pair's march is a serial chain of divisions,
     float-int conversions, dependent loads and compares (about 70 cycles of latency per falsi
-    step, which the CPU mostly waits for), so here the grid steps are the outer loop and the
-    pairs the inner one, each pair's state in small arrays (one lane per pair, padded to
-    :data:`_LANES`), and every stage is a loop over the pairs, so that the independent pairs
-    overlap. The stages of a grid step:
+    step, which the CPU mostly waits for), so here up to :data:`_LANES` pairs are marched at
+    once: the grid steps are the outer loop and the pairs the inner one, each pair's state a
+    lane of small arrays (the batch padded to :data:`_VECTOR` lanes), and every stage is a
+    loop over the lanes, so that the independent pairs overlap. A grid step:
 
-    1. for all lanes (vectorised): the three points d_i - c, c + h, d_i - c - h in grid steps
-       (the divisions), their table indices and weights (:func:`_grid_point`);
-    2. for the pairs: the three interpolations (:func:`_read`, table reads);
-    3. for all lanes (vectorised): hold, crush or falsi, and the falsi bracket;
-    4. falsi rounds while a pair goes on, at most ``falsi_steps``: for all lanes the next
-       secant point, its two points and their indices and weights (vectorised); for the pairs
-       that go on, f_A and g there (the table reads); for all lanes the bracket's update, by
-       selects (a pair that has stopped keeps its bracket);
-    5. for all lanes the falsi result, and the outputs.
+    1. (with the last step's 5) for all lanes, vectorised: the three points d_i - c, c + h and
+       d_i - c - h in grid steps (the divisions), their table indices and weights
+       (:func:`_grid_point`);
+    2. for the pairs: the three interpolations (:func:`_read`, the table reads);
+    3. for all lanes, vectorised: hold, crush or falsi, the falsi bracket, and its first
+       secant point with its two points' indices and weights;
+    4. falsi rounds while a pair goes on, at most ``falsi_steps``: for the pairs that go on,
+       f_A and g at the secant point (the table reads); then for all lanes, vectorised, the
+       bracket's update by selects, not branches (a pair that has stopped keeps its
+       bracket), and the next secant point with its indices and weights;
+    5. for all lanes, vectorised: the falsi result (the end of the smaller |g|) and, with
+       d_(i+1), the next step's 1; then the outputs.
 
-    Lanes of pairs that are not in the falsi (and the padding) compute values that are not
-    used; their table indices stay in range. ``error_model="numpy"`` lets the division stages
-    vectorise; no division by zero occurs (step_m > 0 is checked; g_b - g_a > 0 in a falsi
-    bracket, g_a < 0 <= g_b).
+    Lanes of pairs that are not in the falsi, or have stopped, and the padding compute values
+    that are not used; their table indices stay in range. ``error_model="numpy"`` lets the
+    division stages vectorise; no division by zero occurs where a value is used (step_m > 0 is
+    checked; g_b - g_a > 0 in a falsi bracket, g_a < 0 <= g_b). Batches of pairs beyond
+    :data:`_LANES` are marched one after the other.
 
     Parameters
     ----------
@@ -555,115 +555,127 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
     """
     if not step_m > 0.0:
         raise ZeroDivisionError("division by zero")  # what the reference's interpolation raises
-    n_pairs, n = ia.size, d_m.size
-    lanes = (n_pairs + _LANES - 1) // _LANES * _LANES
+    n_all, n = ia.size, d_m.size
     n_grid = fa_tab.shape[1]
     top = (n_grid - 1) * step_m
     last = n_grid - 2
     fa, fb = fa_tab.ravel(), fb_tab.ravel()
     h = d_m[1] - d_m[0]
-    first = np.full(n_pairs, -1, np.int64)
+    first = np.full(n_all, -1, np.int64)
     for r in range(row_of_pair.size):
         if first[row_of_pair[r]] < 0:
             first[row_of_pair[r]] = r
-    # Per lane: the start of the pair's curves in fa and fb; the split c [m], f_A(c) [N/m]
-    # and the output f [N/m] of the step.
-    start_a, start_b = np.zeros(lanes, np.int64), np.zeros(lanes, np.int64)
-    c_now, fa_now, f_out = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    # Table indices and weights of the points read (stage 1: three, stage 4: two).
-    p0, p1, p2 = np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64), np.zeros(lanes, np.uint64)
-    w0, w1, w2 = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    v0, v1, v2 = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    # The falsi bracket [a, b], g and f_A at its ends, the secant point m, f_A(m) and g(m).
-    a_m, b_m, g_a, g_b = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    fa_a, fa_b = np.zeros(lanes), np.zeros(lanes)
-    m_m, fa_m, g_m = np.zeros(lanes), np.zeros(lanes), np.zeros(lanes)
-    falsi, going = np.zeros(lanes, np.bool_), np.zeros(lanes, np.bool_)
-    todo = np.zeros(lanes, np.uint64)  # the pairs that go on
-    for k in range(n_pairs):
-        start_a[k], start_b[k] = ia[k] * n_grid, ib[k] * n_grid
-        c_now[k] = c0[k]
-        p, w = _grid_point(min(max(c0[k], 0.0), top) / step_m, start_a[k], last)
-        fa_now[k] = _read(fa, p, w)
-        force[first[k], 0] = f0[k]
-        c_a[first[k], 0] = c0[k]
-    for i in range(1, n):
-        di = d_m[i]
-        for k in range(lanes):  # 1
-            lo = c_now[k]
-            hi = lo + h
-            p0[k], w0[k] = _grid_point(min(max(di - lo, 0.0), top) / step_m, start_b[k], last)
-            p1[k], w1[k] = _grid_point(min(max(hi, 0.0), top) / step_m, start_a[k], last)
-            p2[k], w2[k] = _grid_point(min(max(di - hi, 0.0), top) / step_m, start_b[k], last)
-        for k in range(n_pairs):  # 2
-            v0[k] = _read(fb, p0[k], w0[k])  # f_B(d_i - c)
-            v1[k] = _read(fa, p1[k], w1[k])  # f_A(c + h)
-            v2[k] = _read(fb, p2[k], w2[k])  # f_B(d_i - c - h)
-        for k in range(lanes):  # 3
-            lo = c_now[k]
-            hi = lo + h
-            fc, fb_lo, fa_hi = fa_now[k], v0[k], v1[k]
-            g_lo = fc - fb_lo
-            g_hi = fa_hi - v2[k]
-            hold = g_lo >= 0.0
-            crush = (not hold) & (g_hi <= 0.0)
-            a_m[k], b_m[k], g_a[k], g_b[k], fa_a[k], fa_b[k] = lo, hi, g_lo, g_hi, fc, fa_hi
-            on = not (hold | crush)
-            falsi[k] = on
-            going[k] = on
-            c_now[k] = hi if crush else lo
-            fa_now[k] = fa_hi if crush else fc
-            f_out[k] = fb_lo if hold else fa_hi
-        n_todo = 0
+    # The lanes' state, one row per quantity (rows of _LANES: known distances):
+    # 0 c [m], 1 f_A(c) [N/m], 2 the step's f [N/m]; 3-5 the weights of stage 1's points
+    # and 6-8 the values there; the falsi bracket: 9 a, 10 b [m], 11 g(a), 12 g(b), 13 f_A(a),
+    # 14 f_A(b) [N/m]; 15 the secant point m [m], 16-17 the weights of its two points,
+    # 18 f_A(m), 19 g(m) [N/m].
+    s = np.zeros((20, _LANES))
+    # Table indices: 0-2 of stage 1's points, 3-4 of the secant point's; the first entry of
+    # the lane's f_A and f_B curve (signed, as the offsets added to it).
+    idx = np.zeros((5, _LANES), np.uint64)
+    start = np.zeros((2, _LANES), np.int64)
+    # 0 the lane is in the falsi this step, 1 it goes on.
+    flag = np.zeros((2, _LANES), np.bool_)
+    todo = np.zeros(_LANES, np.uint64)  # the lanes that go on
+    for base in range(0, n_all, _LANES):
+        n_pairs = min(_LANES, n_all - base)
+        lanes = min(_LANES, (n_pairs + _VECTOR - 1) // _VECTOR * _VECTOR)
+        s[:, :] = 0.0
+        idx[:, :] = 0
+        start[:, :] = 0
         for k in range(n_pairs):
-            todo[n_todo] = np.uint64(k)
-            n_todo += int(going[k])
-        if n_todo > 0:
-            for _ in range(falsi_steps):  # 4
-                for k in range(lanes):
-                    a, b, ga, gb = a_m[k], b_m[k], g_a[k], g_b[k]
-                    m = a - ga * (b - a) / (gb - ga)
-                    m_m[k] = m
-                    p1[k], w1[k] = _grid_point(min(max(m, 0.0), top) / step_m, start_a[k], last)
-                    p2[k], w2[k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start_b[k], last)
+            start[0, k], start[1, k] = ia[base + k] * n_grid, ib[base + k] * n_grid
+            s[0, k] = c0[base + k]
+            p, w = _grid_point(min(max(c0[base + k], 0.0), top) / step_m, start[0, k], last)
+            s[1, k] = _read(fa, p, w)
+            force[first[base + k], 0] = f0[base + k]
+            c_a[first[base + k], 0] = c0[base + k]
+        if n > 1:
+            di = d_m[1]
+            for k in range(lanes):  # 1 of the first step
+                lo = s[0, k]
+                hi = lo + h
+                idx[0, k], s[3, k] = _grid_point(min(max(di - lo, 0.0), top) / step_m, start[1, k], last)
+                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
+                idx[2, k], s[5, k] = _grid_point(min(max(di - hi, 0.0), top) / step_m, start[1, k], last)
+        for i in range(1, n):
+            di = d_m[i]
+            for k in range(n_pairs):  # 2
+                s[6, k] = _read(fb, idx[0, k], s[3, k])  # f_B(d_i - c)
+                s[7, k] = _read(fa, idx[1, k], s[4, k])  # f_A(c + h)
+                s[8, k] = _read(fb, idx[2, k], s[5, k])  # f_B(d_i - c - h)
+            for k in range(lanes):  # 3
+                lo = s[0, k]
+                hi = lo + h
+                fc, fb_lo, fa_hi = s[1, k], s[6, k], s[7, k]
+                g_lo = fc - fb_lo
+                g_hi = fa_hi - s[8, k]
+                hold = g_lo >= 0.0
+                crush = (not hold) & (g_hi <= 0.0)
+                s[9, k], s[10, k], s[11, k], s[12, k], s[13, k], s[14, k] = lo, hi, g_lo, g_hi, fc, fa_hi
+                on = not (hold | crush)
+                flag[0, k] = on
+                flag[1, k] = on
+                s[0, k] = hi if crush else lo
+                s[1, k] = fa_hi if crush else fc
+                s[2, k] = fb_lo if hold else fa_hi
+                m = lo - g_lo * (hi - lo) / (g_hi - g_lo)
+                s[15, k] = m
+                idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
+                idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
+            n_todo = 0
+            for k in range(n_pairs):
+                todo[n_todo] = np.uint64(k)
+                n_todo += int(flag[1, k])
+            for _ in range(falsi_steps if n_todo > 0 else 0):  # 4
                 for q in range(n_todo):
                     k = todo[q]
-                    fm = _read(fa, p1[k], w1[k])
-                    fa_m[k] = fm
-                    g_m[k] = fm - _read(fb, p2[k], w2[k])
+                    fm = _read(fa, idx[3, k], s[16, k])
+                    s[18, k] = fm
+                    s[19, k] = fm - _read(fb, idx[4, k], s[17, k])
                 for k in range(lanes):
-                    a, b, ga, gb, m, gm, fm = a_m[k], b_m[k], g_a[k], g_b[k], m_m[k], g_m[k], fa_m[k]
-                    f_a, f_b = fa_a[k], fa_b[k]
-                    on = going[k] & (m != a) & (m != b)
+                    a, b, ga, gb, m, gm, fm = s[9, k], s[10, k], s[11, k], s[12, k], s[15, k], s[19, k], s[18, k]
+                    f_a, f_b = s[13, k], s[14, k]
+                    on = flag[1, k] & (m != a) & (m != b)
                     left = on & (gm < 0.0)
                     right = on & (not gm < 0.0)
+                    a = m if left else a
+                    b = m if right else b
                     ga = gm if left else ga
                     gb = gm if right else gb
-                    a_m[k] = m if left else a
-                    g_a[k] = ga
-                    fa_a[k] = fm if left else f_a
-                    b_m[k] = m if right else b
-                    g_b[k] = gb
-                    fa_b[k] = fm if right else f_b
-                    going[k] = on & (not gb - ga <= 0.0)
+                    s[9, k], s[10, k], s[11, k], s[12, k] = a, b, ga, gb
+                    s[13, k] = fm if left else f_a
+                    s[14, k] = fm if right else f_b
+                    flag[1, k] = on & (not gb - ga <= 0.0)
+                    m = a - ga * (b - a) / (gb - ga)
+                    s[15, k] = m
+                    idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
+                    idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
                 n_todo = 0
                 for k in range(n_pairs):
                     todo[n_todo] = np.uint64(k)
-                    n_todo += int(going[k])
+                    n_todo += int(flag[1, k])
                 if n_todo == 0:
                     break
-            for k in range(lanes):  # 5
-                ga, gb, a, b, f_a, f_b = g_a[k], g_b[k], a_m[k], b_m[k], fa_a[k], fa_b[k]
-                c_old, fc_old, f_old, on = c_now[k], fa_now[k], f_out[k], falsi[k]
+            dn = d_m[i + 1] if i + 1 < n else di
+            for k in range(lanes):  # 5, and the next step's 1
+                ga, gb, a, b, f_a, f_b = s[11, k], s[12, k], s[9, k], s[10, k], s[13, k], s[14, k]
+                c_old, fc_old, f_old, on = s[0, k], s[1, k], s[2, k], flag[0, k]
                 use_a = abs(ga) <= abs(gb)
                 c = a if use_a else b
                 f = f_a if use_a else f_b
-                c_now[k] = c if on else c_old
-                fa_now[k] = f if on else fc_old
-                f_out[k] = f if on else f_old
-        for k in range(n_pairs):
-            c_a[first[k], i] = c_now[k]
-            force[first[k], i] = f_out[k]
+                c = c if on else c_old
+                s[0, k] = c
+                s[1, k] = f if on else fc_old
+                s[2, k] = f if on else f_old
+                hi = c + h
+                idx[0, k], s[3, k] = _grid_point(min(max(dn - c, 0.0), top) / step_m, start[1, k], last)
+                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
+                idx[2, k], s[5, k] = _grid_point(min(max(dn - hi, 0.0), top) / step_m, start[1, k], last)
+            for k in range(n_pairs):
+                c_a[first[base + k], i] = s[0, k]
+                force[first[base + k], i] = s[2, k]
     for r in range(row_of_pair.size):
         k = row_of_pair[r]
         if first[k] != r:

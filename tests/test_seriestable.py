@@ -228,20 +228,21 @@ def _march_inputs(params: str):
 
 @pytest.mark.parametrize("params", ["sedan-2001", "fmvss214-mdb", "suv", "van-3500"])
 def test_the_interleaved_march_is_the_per_pair_march_bit_for_bit(params):
-    # march_split marches all pairs at once (grid steps outside, pairs inside, falsi rounds with
+    # march_split marches the pairs at once (grid steps outside, pairs inside, falsi rounds with
     # selects); contact._march marches one pair after the other. The same operations on the same
     # numbers for each pair: the same bits, for any set of pairs (one; a count that is not a
-    # multiple of the vector lanes; repeated pairs; another order), any start and any cap on the
-    # falsi steps (a cap of 1 or 2 stops pairs before their fixed point). fmvss214-mdb has many
-    # steps where a zone holds or crushes by a whole step.
+    # multiple of the vector lanes; repeated pairs, more than one batch of lanes; another
+    # order), any start and any cap on the falsi steps (a cap of 1 or 2 stops pairs before
+    # their fixed point). fmvss214-mdb has many steps where a zone holds or crushes by a whole
+    # step.
     from sidecrash.contact import _compiled_march
-    from sidecrash.seriestable import march_split
+    from sidecrash.seriestable import _LANES, march_split
 
     d, step, fa, fb, ia, ib = _march_inputs(params)
     reference = _compiled_march()
     n = ia.size
     selections = [np.arange(n), np.arange(1), np.arange(min(9, n)), np.arange(n)[::-1],
-                  np.concatenate([np.arange(n), np.arange(n)])]
+                  np.tile(np.arange(n), 2 + _LANES // n)]  # more pairs than lanes: two batches
     for sel in selections:
         for falsi_steps, c0 in ((6, 0.0), (1, 0.0), (2, 0.003)):
             a, b = np.ascontiguousarray(ia[sel]), np.ascontiguousarray(ib[sel])
