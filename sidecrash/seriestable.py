@@ -304,8 +304,17 @@ def sample_curves(striking, struck, grid_m: np.ndarray, engaged_m, eta):
 
 
 def _sample_into(striking, struck, grid_m: np.ndarray, engaged_m, eta, zones_a, zones_b, fa, fb) -> None:
-    """:func:`sample_curves` of the striking zones ``zones_a`` into the rows of ``fa`` and of
-    the struck zones ``zones_b`` into the rows of ``fb`` (zone indices, in row order) [N/m]."""
+    """:func:`sample_curves` of some zones, into given rows [N/m].
+
+    Parameters
+    ----------
+    striking, struck, grid_m, engaged_m, eta
+        As :func:`sample_curves`.
+    zones_a, zones_b : sequence of int
+        The striking and struck zones sampled (indices into the cars' zones), in row order.
+    fa, fb : ndarray (len(zones_a), n), (len(zones_b), n)
+        Written: f_A and f_B on the grid [N/m].
+    """
     face = np.array([[layer.strength_Pa * h, layer.offset_m] for layer, h in zip(striking.face_layers, engaged_m)],
                     dtype=float).reshape(-1, 2)
     paths = []
@@ -423,8 +432,9 @@ _SCRATCH = threading.local()
 
 
 def _work(rows: int, n: int) -> np.ndarray:
-    """A (rows, n) float64 array of this thread for the sampled curves, kept (and grown when
-    needed) between calls; its values are left from the last use and are overwritten."""
+    """A (rows, n) float64 array of this thread for the sampled curves [N/m], kept (and grown
+    when needed) between calls, C-contiguous; its values are left from the last use and are
+    to be overwritten."""
     buf = getattr(_SCRATCH, "work", None)
     if buf is None or buf.size < rows * n:
         buf = _SCRATCH.work = np.empty(rows * n)
