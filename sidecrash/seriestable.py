@@ -26,18 +26,24 @@ paths through the struck zone) are solved once.
 Where a struck load path softens past its collapse, the split is marched irreversibly along d
 (:meth:`SeriesTable._irreversible_split <sidecrash.contact.SeriesTable._irreversible_split>`,
 the readable reference): :func:`irreversible_rows` is the same march with the same arithmetic
-(bit for bit, tested), cheaper in three ways: the zones' curves are sampled by compiled loops
+(bit for bit, tested), cheaper in four ways: the zones' curves are sampled by compiled loops
 (:func:`sample_curves`, the arithmetic of the numpy characteristics), each value of a curve
-that the march has already computed is kept instead of computed again, and the regula falsi of
+that the march has already computed is kept instead of computed again, the regula falsi of
 a step stops at its fixed point (when the next secant point is an end of the bracket, every
-further step repeats it: the result is the one of all steps).
+further step repeats it: the result is the one of all steps), and the pairs are marched
+together (:func:`march_into`: grid steps outside, pairs inside, so that the CPU overlaps the
+pairs' independent chains of divisions and loads, which one pair alone leaves waiting). Only
+the curves of the zones in distinct pairs are sampled, into a work array kept per thread.
 """
 from __future__ import annotations
+
+import threading
 
 import numba
 import numpy as np
 
-__all__ = ["distinct_pairs", "tabulate_rows", "series_newton", "series_bisection", "sample_curves", "irreversible_rows", "march_split"]
+__all__ = ["distinct_pairs", "tabulate_rows", "series_newton", "series_bisection", "sample_curves", "irreversible_rows",
+           "march_split", "march_into"]
 
 _JIT = dict(cache=True, nogil=True)
 #: The helpers are inlined into their callers (numba IR inlining): no call, no reference
@@ -71,7 +77,7 @@ def distinct_pairs(striking, struck) -> tuple[np.ndarray, np.ndarray, np.ndarray
               + tuple(z.name in p.zones for p in struck.load_paths) for z in struck.zones]
     rows: dict[tuple, int] = {}
     row_of_pair = np.array([rows.setdefault((a, b), len(rows)) for a in keys_a for b in keys_b], dtype=np.int64)
-    first = np.array([int(np.argmax(row_of_pair == n)) for n in range(len(rows))], dtype=np.int64)
+    first = np.unique(row_of_pair, return_index=True)[1].astype(np.int64)  # rows are numbered as first met
     return row_of_pair, first // len(keys_b), first % len(keys_b)
 
 
@@ -291,6 +297,24 @@ def sample_curves(striking, struck, grid_m: np.ndarray, engaged_m, eta):
     eta : mapping
         Engagement of each struck load path [-], by name.
     """
+    fa = np.empty((len(striking.zones), grid_m.size))
+    fb = np.empty((len(struck.zones), grid_m.size))
+    _sample_into(striking, struck, grid_m, engaged_m, eta, range(len(striking.zones)), range(len(struck.zones)), fa, fb)
+    return fa, fb
+
+
+def _sample_into(striking, struck, grid_m: np.ndarray, engaged_m, eta, zones_a, zones_b, fa, fb) -> None:
+    """:func:`sample_curves` of some zones, into given rows [N/m].
+
+    Parameters
+    ----------
+    striking, struck, grid_m, engaged_m, eta
+        As :func:`sample_curves`.
+    zones_a, zones_b : sequence of int
+        The striking and struck zones sampled (indices into the cars' zones), in row order.
+    fa, fb : ndarray (len(zones_a), n), (len(zones_b), n)
+        Written: f_A and f_B on the grid [N/m].
+    """
     face = np.array([[layer.strength_Pa * h, layer.offset_m] for layer, h in zip(striking.face_layers, engaged_m)],
                     dtype=float).reshape(-1, 2)
     paths = []
@@ -300,15 +324,14 @@ def sample_curves(striking, struck, grid_m: np.ndarray, engaged_m, eta):
         paths.append((eta[p.name], p.stiffness_N_per_m2, p.collapse_N_per_m, float(soft), c_y, p.residual_fraction,
                       p.softening_crush_m))
     paths = np.array(paths, dtype=float).reshape(-1, 7)
-    fa = np.empty((len(striking.zones), grid_m.size))
-    fb = np.empty((len(struck.zones), grid_m.size))
-    for r, z in enumerate(striking.zones):
+    for row, r in enumerate(zones_a):
+        z = striking.zones[r]
         _striking_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, face,
-                        float(striking.face_ramp_m), fa[r])
-    for s, z in enumerate(struck.zones):
+                        float(striking.face_ramp_m), fa[row])
+    for row, s in enumerate(zones_b):
+        z = struck.zones[s]
         member = np.array([z.name in p.zones for p in struck.load_paths], dtype=np.bool_)
-        _struck_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, paths, member, fb[s])
-    return fa, fb
+        _struck_curve(grid_m, z.width_m, z.k1_N_per_m6, z.k2_N_per_m4, z.k3_N_per_m2, paths, member, fb[row])
 
 
 @numba.njit(**_JIT)
@@ -357,82 +380,314 @@ def irreversible_rows(striking, struck, d_m: np.ndarray, engaged_m, eta, falsi_s
     """The irreversible series split of every zone pair (rows r * n_B + s): force [N/m] and
     c_A [m], equal bit for bit to :meth:`SeriesTable._irreversible_split
     <sidecrash.contact.SeriesTable._irreversible_split>` (its grid 8 times finer than d, its
-    march: :func:`march_split`); pairs of zones with the same characteristics are marched once."""
-    grid = np.linspace(0.0, d_m[-1], 8 * (d_m.size - 1) + 1)
-    fa_tab, fb_tab = sample_curves(striking, struck, grid, engaged_m, eta)
-    # Zones with the same characteristics have the same curve (the march is deterministic, so
-    # sharing a run changes no bit; the reference compares the sampled curves themselves).
-    pair_of, ia, ib = distinct_pairs(striking, struck)
-    f, c = march_split(np.ascontiguousarray(d_m), float(grid[1] - grid[0]), fa_tab, fb_tab, ia, ib,
-                       np.ascontiguousarray(fa_tab[ia, 0]), np.zeros(ia.size), int(falsi_steps))
-    return f[pair_of], c[pair_of]
+    march: :func:`march_into`).
+
+    Pairs of zones with the same characteristics (:func:`distinct_pairs`) are marched once, into
+    all their rows; only the curves of the zones in the distinct pairs are sampled (zones with
+    the same characteristics have the same curve; the march is deterministic, so sharing a run
+    changes no bit). The sampled curves (about 2.6 MB for 10 curves of 32001 points) go into a
+    work array of the calling thread that is kept between calls, as is the fine grid of the
+    last depth range (:func:`_work`, :func:`_fine_grid`): a new array of that size costs a page
+    fault per 4 KiB when first written, about 3 us each on the virtual machine of the timings.
+    The returned force and c_A rows are new, the two halves (views) of one (2, n_pairs, n)
+    array: in a loop of tabulations glibc's malloc reuses one block of that size, where it
+    mapped and faulted in two separate blocks of half the size anew at every call (about
+    550 faults per call, measured). The first table of a process, or one that is kept while
+    the next is built, still takes those faults.
+
+    Parameters
+    ----------
+    striking, struck : Vehicle
+    d_m : ndarray (n,)
+        Grid of the combined crush d [m], from 0, uniform.
+    engaged_m : sequence of float
+        Engaged height of each of the striking car's face layers [m].
+    eta : mapping
+        Engagement eta_j [-] of each of the struck car's load paths, by name.
+    falsi_steps : int
+        Regula-falsi steps per grid step at most.
+
+    Returns
+    -------
+    force, c_a : ndarray (n_A n_B, n)
+        f(d) [N/m] and c_A(d) [m] of every pair (C-contiguous views of one array).
+    """
+    d_m = np.ascontiguousarray(d_m, dtype=float)
+    grid = _fine_grid(float(d_m[-1]), 8 * (d_m.size - 1) + 1)
+    pair_of, pair_a, pair_b = distinct_pairs(striking, struck)
+    zones_a, ia = np.unique(pair_a, return_inverse=True)
+    zones_b, ib = np.unique(pair_b, return_inverse=True)
+    work = _work(zones_a.size + zones_b.size, grid.size)
+    fa_tab, fb_tab = work[:zones_a.size], work[zones_a.size:]
+    _sample_into(striking, struck, grid, engaged_m, eta, zones_a, zones_b, fa_tab, fb_tab)
+    ia, ib = ia.astype(np.int64).ravel(), ib.astype(np.int64).ravel()
+    force, c_a = np.empty((2, pair_of.size, d_m.size))
+    march_into(d_m, float(grid[1] - grid[0]), fa_tab, fb_tab, ia, ib, np.ascontiguousarray(fa_tab[ia, 0]),
+               np.zeros(ia.size), int(falsi_steps), pair_of, force, c_a)
+    return force, c_a
+
+
+#: Work arrays of :func:`irreversible_rows`, one set per thread (:func:`_work`, :func:`_fine_grid`).
+_SCRATCH = threading.local()
+
+
+def _work(rows: int, n: int) -> np.ndarray:
+    """A (rows, n) float64 array of this thread for the sampled curves [N/m], kept (and grown
+    when needed) between calls, C-contiguous; its values are left from the last use and are
+    to be overwritten."""
+    buf = getattr(_SCRATCH, "work", None)
+    if buf is None or buf.size < rows * n:
+        buf = _SCRATCH.work = np.empty(rows * n)
+    return buf[:rows * n].reshape(rows, n)
+
+
+def _fine_grid(end_m: float, n: int) -> np.ndarray:
+    """``np.linspace(0.0, end_m, n)`` [m], the last one of this thread kept (read only)."""
+    key = (end_m, n)
+    if getattr(_SCRATCH, "grid_key", None) != key:
+        _SCRATCH.grid = np.linspace(0.0, end_m, n)
+        _SCRATCH.grid.flags.writeable = False
+        _SCRATCH.grid_key = key
+    return _SCRATCH.grid
 
 
 @numba.njit(**_INLINE)
-def _interp(tab, row, c, step):
-    """Linear interpolation of ``tab[row]`` sampled every ``step`` from 0 at c (clipped) [N/m]
-    (the arithmetic of :func:`sidecrash.contact._interp`)."""
-    n = tab.shape[1]
-    x = min(max(c, 0.0), (n - 1) * step) / step
-    i = min(int(x), n - 2)
-    w = x - i
-    return tab[row, i] * (1.0 - w) + tab[row, i + 1] * w
+def _grid_point(x, start, last):
+    """Where :func:`sidecrash.contact._interp`, the reference's interpolation, reads a curve
+    sampled on the grid at x = clip(c) / step [grid steps]: the index of the left sample in the
+    flat table (``start`` the curve's first, ``last`` = n - 2) and the weight w = x - i of the
+    right one. For x >= 0 the index is the reference's min(int(x), n - 2) (clamping before the
+    truncation gives the same integer, and a NaN, in a lane whose value is not used, gives 0
+    instead of an undefined conversion); it is unsigned (no negative-index wraparound when it
+    is read); int -> float of it is exact, so w is the reference's bit for bit."""
+    i = int(min(max(0.0, x), float(last)))
+    return np.uint64(start + i), x - i
 
 
-@numba.njit(**_JIT)
+@numba.njit(**_INLINE)
+def _read(flat, p, w):
+    """The value at ``flat[p]`` + w steps [N/m]: the last operation of
+    :func:`sidecrash.contact._interp`."""
+    return flat[p] * (1.0 - w) + flat[p + np.uint64(1)] * w
+
+
+#: Lanes of the vectorised stages of :func:`march_into`: pairs marched at once, at most; the
+#: rows of its state arrays are this long (a constant: the rows' distances are then known to
+#: the compiler, which vectorises the stages without run-time overlap checks) [-].
+_LANES = 32
+#: Lanes of one vector register (8 float64 with AVX-512); a batch of pairs is padded to it [-].
+_VECTOR = 8
+
+
 def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     """The march of :meth:`SeriesTable._irreversible_split
     <sidecrash.contact.SeriesTable._irreversible_split>` (:func:`sidecrash.contact._march`), with
-    its arithmetic, computing each curve value once.
+    its arithmetic, computing each curve value once, the pairs marched together
+    (:func:`march_into`, which writes into given rows).
 
-    At step i the bracket of c_A is [c, c + h] (c the last split, h the step of d). g(x) =
-    f_A(x) - f_B(d_i - x). If g(c) >= 0 the striking zone holds (f = f_B(d_i - c)); else if
-    g(c + h) <= 0 it crushes by h (f = f_A(c + h)); else regula falsi from the bracket. f_A(c)
-    is the last step's value (kept, not interpolated again), g(c + h) is needed only when
-    g(c) < 0, and the falsi stops where its next point x equals an end of the bracket (then
-    g(x) is that end's value, the bracket does not change and neither does any later step).
-    Returns (force [N/m], c_A [m]), one row per pair.
+    Parameters
+    ----------
+    d_m : ndarray (n,)
+        Grid of the combined crush d [m] (uniform, from 0).
+    step_m : float
+        Step of the curves' grid [m] (from 0).
+    fa_tab, fb_tab : ndarray (rows, n_grid)
+        f_A and f_B sampled on that grid [N/m].
+    ia, ib : ndarray of int (n_pairs,)
+        Row of ``fa_tab`` and ``fb_tab`` of each pair.
+    f0, c0 : ndarray (n_pairs,)
+        Force [N/m] and c_A [m] at d = 0.
+    falsi_steps : int
+        Regula-falsi steps per grid step at most.
+
+    Returns
+    -------
+    force, c_a : ndarray (n_pairs, n)
+        f(d) [N/m] and c_A(d) [m] of each pair.
     """
-    n_pairs, n = ia.size, d_m.size
-    out_f = np.empty((n_pairs, n))
-    out_c = np.empty((n_pairs, n))
+    n_pairs = ia.size
+    force, c_a = np.empty((n_pairs, d_m.size)), np.empty((n_pairs, d_m.size))
+    march_into(np.ascontiguousarray(d_m, dtype=float), float(step_m), np.ascontiguousarray(fa_tab, dtype=float),
+               np.ascontiguousarray(fb_tab, dtype=float), np.ascontiguousarray(ia, dtype=np.int64),
+               np.ascontiguousarray(ib, dtype=np.int64), np.ascontiguousarray(f0, dtype=float),
+               np.ascontiguousarray(c0, dtype=float), int(falsi_steps), np.arange(n_pairs, dtype=np.int64), force, c_a)
+    return force, c_a
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_pair, force, c_a):
+    """The irreversible march of every distinct pair k written into ``force`` and ``c_a``: the
+    rows r with ``row_of_pair[r] == k`` (each computed once, at the first, and copied).
+
+    The per-pair arithmetic is :func:`sidecrash.contact._march`'s (so the bits are its bits):
+    at step i the bracket of c_A is [c, c + h] (c the last split, h the step of d) and
+    g(x) = f_A(x) - f_B(d_i - x); if g(c) >= 0 the striking zone holds (f = f_B(d_i - c)),
+    else if g(c + h) <= 0 it crushes by h (f = f_A(c + h)), else regula falsi from the bracket,
+    ending at the end of the smaller |g|. f_A(c) is the last step's value (kept, not
+    interpolated again), and the falsi stops where its next point x equals an end of the
+    bracket (then g(x) is that end's value and no later falsi step changes anything) or where
+    the reference's own test (g_b - g_a <= 0) stops it.
+
+    The schedule is not the reference's. One pair's march is a serial chain of divisions,
+    float-int conversions, dependent loads and compares (about 70 cycles of latency per falsi
+    step, which the CPU mostly waits for), so here up to :data:`_LANES` pairs are marched at
+    once: the grid steps are the outer loop and the pairs the inner one, each pair's state a
+    lane of small arrays (the batch padded to :data:`_VECTOR` lanes), and every stage is a
+    loop over the lanes, so that the independent pairs overlap. A grid step:
+
+    1. (with the last step's 5) for all lanes, vectorised: the three points d_i - c, c + h and
+       d_i - c - h in grid steps (the divisions), their table indices and weights
+       (:func:`_grid_point`);
+    2. for the pairs: the three interpolations (:func:`_read`, the table reads);
+    3. for all lanes, vectorised: hold, crush or falsi, the falsi bracket, and its first
+       secant point with its two points' indices and weights;
+    4. falsi rounds while a pair goes on, at most ``falsi_steps``: for the pairs that go on,
+       f_A and g at the secant point (the table reads); then for all lanes, vectorised, the
+       bracket's update by selects, not branches (a pair that has stopped keeps its
+       bracket), and the next secant point with its indices and weights;
+    5. for all lanes, vectorised: the falsi result (the end of the smaller |g|) and, with
+       d_(i+1), the next step's 1; then the outputs.
+
+    Lanes of pairs that are not in the falsi, or have stopped, and the padding compute values
+    that are not used; their table indices stay in range. ``error_model="numpy"`` lets the
+    division stages vectorise; no division by zero occurs where a value is used (step_m > 0 is
+    checked; g_b - g_a > 0 in a falsi bracket, g_a < 0 <= g_b). Batches of pairs beyond
+    :data:`_LANES` are marched one after the other.
+
+    Parameters
+    ----------
+    d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps
+        As :func:`march_split` (``fa_tab``, ``fb_tab`` C-contiguous).
+    row_of_pair : ndarray of int (n_rows,)
+        The distinct pair (index into ``ia``) of each output row.
+    force, c_a : ndarray (n_rows, n)
+        Written: f(d) [N/m] and c_A(d) [m].
+    """
+    if not step_m > 0.0:
+        raise ZeroDivisionError("division by zero")  # what the reference's interpolation raises
+    n_all, n = ia.size, d_m.size
+    n_grid = fa_tab.shape[1]
+    top = (n_grid - 1) * step_m
+    last = n_grid - 2
+    fa, fb = fa_tab.ravel(), fb_tab.ravel()
     h = d_m[1] - d_m[0]
-    for k in range(n_pairs):
-        ra, rb = ia[k], ib[k]
-        c = c0[k]
-        out_f[k, 0] = f0[k]
-        out_c[k, 0] = c
-        fa_c = _interp(fa_tab, ra, c, step_m)
+    first = np.full(n_all, -1, np.int64)
+    for r in range(row_of_pair.size):
+        if first[row_of_pair[r]] < 0:
+            first[row_of_pair[r]] = r
+    # The lanes' state, one row per quantity (rows of _LANES: known distances):
+    # 0 c [m], 1 f_A(c) [N/m], 2 the step's f [N/m]; 3-5 the weights of stage 1's points
+    # and 6-8 the values there; the falsi bracket: 9 a, 10 b [m], 11 g(a), 12 g(b), 13 f_A(a),
+    # 14 f_A(b) [N/m]; 15 the secant point m [m], 16-17 the weights of its two points,
+    # 18 f_A(m), 19 g(m) [N/m].
+    s = np.zeros((20, _LANES))
+    # Table indices: 0-2 of stage 1's points, 3-4 of the secant point's; the first entry of
+    # the lane's f_A and f_B curve (signed, as the offsets added to it).
+    idx = np.zeros((5, _LANES), np.uint64)
+    start = np.zeros((2, _LANES), np.int64)
+    # 0 the lane is in the falsi this step, 1 it goes on.
+    flag = np.zeros((2, _LANES), np.bool_)
+    todo = np.zeros(_LANES, np.uint64)  # the lanes that go on
+    for base in range(0, n_all, _LANES):
+        n_pairs = min(_LANES, n_all - base)
+        lanes = min(_LANES, (n_pairs + _VECTOR - 1) // _VECTOR * _VECTOR)
+        s[:, :] = 0.0
+        idx[:, :] = 0
+        start[:, :] = 0
+        for k in range(n_pairs):
+            start[0, k], start[1, k] = ia[base + k] * n_grid, ib[base + k] * n_grid
+            s[0, k] = c0[base + k]
+            p, w = _grid_point(min(max(c0[base + k], 0.0), top) / step_m, start[0, k], last)
+            s[1, k] = _read(fa, p, w)
+            force[first[base + k], 0] = f0[base + k]
+            c_a[first[base + k], 0] = c0[base + k]
+        if n > 1:
+            di = d_m[1]
+            for k in range(lanes):  # 1 of the first step
+                lo = s[0, k]
+                hi = lo + h
+                idx[0, k], s[3, k] = _grid_point(min(max(di - lo, 0.0), top) / step_m, start[1, k], last)
+                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
+                idx[2, k], s[5, k] = _grid_point(min(max(di - hi, 0.0), top) / step_m, start[1, k], last)
         for i in range(1, n):
             di = d_m[i]
-            lo, hi = c, c + h
-            fb_lo = _interp(fb_tab, rb, di - lo, step_m)
-            g_lo = fa_c - fb_lo
-            if g_lo >= 0.0:
-                out_f[k, i] = fb_lo
-            else:
-                fa_hi = _interp(fa_tab, ra, hi, step_m)
-                g_hi = fa_hi - _interp(fb_tab, rb, di - hi, step_m)
-                if g_hi <= 0.0:
-                    c, fa_c = hi, fa_hi
-                else:
-                    a, b, ga, gb, fa_a, fa_b = lo, hi, g_lo, g_hi, fa_c, fa_hi
-                    for _ in range(falsi_steps):
-                        m = a - ga * (b - a) / (gb - ga)
-                        if m == a or m == b:  # the fixed point: g(m) is that end's value
-                            break
-                        fa_m = _interp(fa_tab, ra, m, step_m)
-                        gm = fa_m - _interp(fb_tab, rb, di - m, step_m)
-                        if gm < 0.0:
-                            a, ga, fa_a = m, gm, fa_m
-                        else:
-                            b, gb, fa_b = m, gm, fa_m
-                        if gb - ga <= 0.0:
-                            break
-                    if abs(ga) <= abs(gb):
-                        c, fa_c = a, fa_a
-                    else:
-                        c, fa_c = b, fa_b
-                out_f[k, i] = fa_c
-            out_c[k, i] = c
-    return out_f, out_c
+            for k in range(n_pairs):  # 2
+                s[6, k] = _read(fb, idx[0, k], s[3, k])  # f_B(d_i - c)
+                s[7, k] = _read(fa, idx[1, k], s[4, k])  # f_A(c + h)
+                s[8, k] = _read(fb, idx[2, k], s[5, k])  # f_B(d_i - c - h)
+            for k in range(lanes):  # 3
+                lo = s[0, k]
+                hi = lo + h
+                fc, fb_lo, fa_hi = s[1, k], s[6, k], s[7, k]
+                g_lo = fc - fb_lo
+                g_hi = fa_hi - s[8, k]
+                hold = g_lo >= 0.0
+                crush = (not hold) & (g_hi <= 0.0)
+                s[9, k], s[10, k], s[11, k], s[12, k], s[13, k], s[14, k] = lo, hi, g_lo, g_hi, fc, fa_hi
+                on = not (hold | crush)
+                flag[0, k] = on
+                flag[1, k] = on
+                s[0, k] = hi if crush else lo
+                s[1, k] = fa_hi if crush else fc
+                s[2, k] = fb_lo if hold else fa_hi
+                m = lo - g_lo * (hi - lo) / (g_hi - g_lo)
+                s[15, k] = m
+                idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
+                idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
+            n_todo = 0
+            for k in range(n_pairs):
+                todo[n_todo] = np.uint64(k)
+                n_todo += int(flag[1, k])
+            for _ in range(falsi_steps if n_todo > 0 else 0):  # 4
+                for q in range(n_todo):
+                    k = todo[q]
+                    fm = _read(fa, idx[3, k], s[16, k])
+                    s[18, k] = fm
+                    s[19, k] = fm - _read(fb, idx[4, k], s[17, k])
+                for k in range(lanes):
+                    a, b, ga, gb, m, gm, fm = s[9, k], s[10, k], s[11, k], s[12, k], s[15, k], s[19, k], s[18, k]
+                    f_a, f_b = s[13, k], s[14, k]
+                    on = flag[1, k] & (m != a) & (m != b)
+                    left = on & (gm < 0.0)
+                    right = on & (not gm < 0.0)
+                    a = m if left else a
+                    b = m if right else b
+                    ga = gm if left else ga
+                    gb = gm if right else gb
+                    s[9, k], s[10, k], s[11, k], s[12, k] = a, b, ga, gb
+                    s[13, k] = fm if left else f_a
+                    s[14, k] = fm if right else f_b
+                    flag[1, k] = on & (not gb - ga <= 0.0)
+                    m = a - ga * (b - a) / (gb - ga)
+                    s[15, k] = m
+                    idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
+                    idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
+                n_todo = 0
+                for k in range(n_pairs):
+                    todo[n_todo] = np.uint64(k)
+                    n_todo += int(flag[1, k])
+                if n_todo == 0:
+                    break
+            dn = d_m[i + 1] if i + 1 < n else di
+            for k in range(lanes):  # 5, and the next step's 1
+                ga, gb, a, b, f_a, f_b = s[11, k], s[12, k], s[9, k], s[10, k], s[13, k], s[14, k]
+                c_old, fc_old, f_old, on = s[0, k], s[1, k], s[2, k], flag[0, k]
+                use_a = abs(ga) <= abs(gb)
+                c = a if use_a else b
+                f = f_a if use_a else f_b
+                c = c if on else c_old
+                s[0, k] = c
+                s[1, k] = f if on else fc_old
+                s[2, k] = f if on else f_old
+                hi = c + h
+                idx[0, k], s[3, k] = _grid_point(min(max(dn - c, 0.0), top) / step_m, start[1, k], last)
+                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
+                idx[2, k], s[5, k] = _grid_point(min(max(dn - hi, 0.0), top) / step_m, start[1, k], last)
+            for k in range(n_pairs):
+                c_a[first[base + k], i] = s[0, k]
+                force[first[base + k], i] = s[2, k]
+    for r in range(row_of_pair.size):
+        k = row_of_pair[r]
+        if first[k] != r:
+            force[r, :] = force[first[k], :]
+            c_a[r, :] = c_a[first[k], :]
