@@ -217,6 +217,19 @@ validation_reasons:
     The restitution falls with speed, but by less than the spec's margin; a recovering striking
     front doubles the fall but takes the restitution at 30 km/h over 0.25 (docs/calibration.md,
     section "The struck side as a structure").
+  ncap_barrier_peak_decel_cfc60_g: >-
+    The rigid car meets its first CG spike (the floor's local response in the tests) with a
+    front-loaded force, so its barrier peaks early and high (docs/calibration.md, section "What
+    the barrier's accelerometer says").
+  ncap_t_barrier_peak_decel_cfc60_ms: >-
+    The barrier's peak comes with the car's first spike, at first contact (docs/calibration.md,
+    section "What the barrier's accelerometer says").
+  ncap_barrier_delta_v_150ms_m_s: >-
+    The model's pair rebounds where the tests' is nearly plastic, so the barrier loses more than
+    a plastic pair would (docs/calibration.md, section "What the barrier's accelerometer says").
+  ncap_v50_m_s: >-
+    The rebound carries the car past the common velocity by 50 ms (docs/calibration.md, section
+    "What the barrier's accelerometer says").
   default: >-
     See docs/calibration.md.
 # How a validation target is computed, where it could be read as one of the paper's tables: the
