@@ -141,3 +141,19 @@ def test_a_target_no_probe_computes_is_one_input_error(tmp_path):
     path = write_variant_spec("sedan-2001", variant, tmp_path / "spec-t.yaml")
     with pytest.raises(InputError, match=r"targets\[no_such_metric_ms\]\.name.*a probe metric"):
         validate("sedan-2001", path)
+
+
+@pytest.mark.parametrize("args, field", [(["--variants", "no-such-variants.yaml"], "variants"),
+                                         (["NO_SUCH_VARIANT"], "one of: R")])
+def test_the_tool_names_bad_input_in_one_line_and_exits_2(tmp_path, args, field):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    tool = Path(__file__).resolve().parents[1] / "tools" / "calibration_variants.py"
+    out = tmp_path / "out"
+    run = subprocess.run([sys.executable, str(tool), "--out", str(out), *args], capture_output=True, text=True,
+                         cwd=tmp_path, timeout=120)
+    assert run.returncode == 2
+    assert field in run.stderr and "Traceback" not in run.stderr and len(run.stderr.strip().splitlines()) == 1
+    assert not out.exists()  # no partial output
