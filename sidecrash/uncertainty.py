@@ -267,19 +267,28 @@ class _Template:
         self.modes = [i.mode for i in inputs.inputs]
         self._segments, self._holes = self._marked_text()
 
-    def _marked_text(self) -> tuple[list[str] | None, list[tuple[int, float]]]:
+    def _marked_text(self) -> tuple[list[str] | None, list[tuple[tuple[int, ...], float]]]:
         """The scenario's JSON split at the places: its segments and, per mark between two, the
-        input and base value that fill it. A place given twice keeps its last input (as
-        :meth:`dumped_text` does); the scenario is left as it was. Segments None: a mark
-        occurs twice (its text was in the data), and :meth:`text` dumps each sample instead."""
-        marks: dict[str, tuple[int, float]] = {}
+        inputs (in the inputs' order) and base value that fill it. A place that several inputs
+        act on (the side's stiffness and the B-pillar's on the pillar zone) gets each in turn,
+        as :func:`apply_sample` applies them; the scenario is left as it was. Segments None: a
+        mark occurs twice (its text was in the data), and :meth:`text` dumps each sample
+        instead."""
+        marks: dict[str, int] = {}
         saved = []
+        slot_of: dict[tuple[int, Any], int] = {}
+        chains: list[tuple[list[int], float]] = []
         for i, places in enumerate(self.places):
             for container, key, base in places:
-                mark = f"\x00place{len(saved)}\x00"  # the schemas refuse NUL in any text
-                saved.append((container, key, container[key]))
-                container[key] = mark
-                marks[json.dumps(mark)] = (i, base)
+                slot = slot_of.get((id(container), key))
+                if slot is None:
+                    slot = slot_of[(id(container), key)] = len(saved)
+                    mark = f"\x00place{slot}\x00"  # the schemas refuse NUL in any text
+                    saved.append((container, key, container[key]))
+                    container[key] = mark
+                    marks[json.dumps(mark)] = slot
+                    chains.append(([], base))
+                chains[slot][0].append(i)
         text = json.dumps(self.data, sort_keys=True, separators=(",", ":"))
         for container, key, old in reversed(saved):
             container[key] = old
@@ -290,27 +299,38 @@ class _Template:
                     return None, []
                 seen.add(found.group())
                 segments.append(text[start:found.start()])
-                holes.append(marks[found.group()])
+                inputs, base = chains[marks[found.group()]]
+                holes.append((tuple(inputs), base))
                 start = found.end()
         segments.append(text[start:])
         return segments, holes
+
+    def _value(self, inputs: Sequence[int], base: float, values: Sequence[float]) -> float:
+        """A place's value: its base with each of its inputs applied in turn (set or scaled)."""
+        x = base
+        for i in inputs:
+            x = x * float(values[i]) if self.modes[i] == "scale" else float(values[i])
+        return x
 
     def text(self, values: Sequence[float]) -> str:
         """Canonical JSON of the scenario of one sample (one value per input)."""
         if self._segments is None:
             return self.dumped_text(values)
         parts = [self._segments[0]]
-        for (i, base), segment in zip(self._holes, self._segments[1:]):
-            value = float(values[i])
-            parts.append(_json_float(base * value if self.modes[i] == "scale" else value))
+        for (inputs, base), segment in zip(self._holes, self._segments[1:]):
+            parts.append(_json_float(self._value(inputs, base, values)))
             parts.append(segment)
         return "".join(parts)
 
     def dumped_text(self, values: Sequence[float]) -> str:
-        """:meth:`text` by setting the values in the scenario and dumping it (the reference)."""
-        for places, mode, value in zip(self.places, self.modes, values):
+        """:meth:`text` by setting the values in the scenario and dumping it (the reference):
+        every place back to its base, then each input applied in turn."""
+        for places in self.places:
             for container, key, base in places:
-                container[key] = base * float(value) if mode == "scale" else float(value)
+                container[key] = base
+        for places, mode, value in zip(self.places, self.modes, values):
+            for container, key, _ in places:
+                container[key] = container[key] * float(value) if mode == "scale" else float(value)
         return json.dumps(self.data, sort_keys=True, separators=(",", ":"))
 
 

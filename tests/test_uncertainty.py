@@ -71,8 +71,10 @@ def test_apply_sample_sets_and_scales():
     sc = uncertainty.apply_sample(base, {"striking.speed_kmh": 50.0}, inputs, values)
     p = sc["params"]
     for zb, zp in zip(base["vehicles"]["struck"]["zones"], p["vehicles"]["struck"]["zones"]):
-        assert zp["k3_N_per_m2"] == pytest.approx(1.5 * zb["k3_N_per_m2"], rel=1e-12)
-        assert zp["k1_N_per_m6"] == pytest.approx(1.5 * zb["k1_N_per_m6"], rel=1e-12)
+        # The B-pillar's own factor acts after the side's: 1.5 x 1.5 on B4.
+        factor = 1.5 * 1.5 if zb["name"] == "B4" else 1.5
+        assert zp["k3_N_per_m2"] == pytest.approx(factor * zb["k3_N_per_m2"], rel=1e-12)
+        assert zp["k1_N_per_m6"] == pytest.approx(factor * zb["k1_N_per_m6"], rel=1e-12)
     assert p["dummy"]["links"]["thorax_padding"]["clearance_m"] == pytest.approx(1.5 * base["dummy"]["links"]["thorax_padding"]["clearance_m"])
     assert p["vehicles"]["striking"]["elastic_limit_m"] == 0.005 and p["vehicles"]["striking"]["elastic_fraction"] == 0.1
     assert p["vehicles"]["struck"]["elastic_fraction"] == 0.3 and p["vehicles"]["struck"]["elastic_limit_m"] == 0.05

@@ -132,6 +132,12 @@ inputs:
     mode: scale
     targets: [params.dummy.links.door_thorax.k_N_per_m, params.dummy.links.door_abdomen.k_N_per_m, params.dummy.links.door_pelvis.k_N_per_m]
     source: "stated reason: the door structure between the outer crush and the inner panels (200 kN/m at each height) is an estimate, set so that the panel's speed builds up over about 4 ms; one sigma of 30 % (ln) moves that time by about 15 %"
+  - name: b_pillar_stiffness_factor
+    distribution: uniform
+    parameters: {low: 0.28, high: 1.0}
+    mode: scale
+    targets: [params.vehicles.struck.zones.B4.k1_N_per_m6, params.vehicles.struck.zones.B4.k2_N_per_m4, params.vehicles.struck.zones.B4.k3_N_per_m2]
+    source: "stated reason: the B-pillar's stiffness is the calibration's least settled value (docs/calibration.md, \"What the trade-offs cost the answer\"): the fit puts it at 21 times the door's, to keep the paper's B3/B4 work ratio and the rear-door work; the fits weighted for the IIHS B-pillar and the Camry tests' pillar crush (BP10, BP30) put it at 5.6-6.0 times. 0.28-1.0 spans 6/21 to 1, uniform: neither end is preferred by the data"
   - name: intrusion_factor_scale
     distribution: uniform
     parameters: {low: 0.85, high: 1.15}
