@@ -68,8 +68,8 @@ uncertainty:                     # a small uncertainty study for CI (tests/test_
   inputs: sedan-2001             # bundled distributions
   seed: 20261216                 # seed of the designs
   sensitivity:
-    n_base: 4                    #   4 x (24 + 2) = 104 collisions
-    nested_n_base: [2]           #   the indices also at N = 2 (the first 52 collisions)
+    n_base: 4                    #   4 x (25 + 2) = 108 collisions
+    nested_n_base: [2]           #   the indices also at N = 2 (the first 54 collisions)
     condition: {striking.speed_kmh: 48.0}
     bootstrap: 50                #   bootstrap resamples
     confidence_level: 0.95       #   level [-]

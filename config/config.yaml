@@ -96,7 +96,7 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
   inputs: sedan-2001             # distributions with sources: bundled name (sidecrash/data/uncertainty/) or YAML file
   seed: 20261216                 # seed of the Sobol and Latin-hypercube designs
   sensitivity:                   # Sobol indices at fixed impact conditions
-    n_base: 1024                 #   Saltelli base sample N (power of 2): N (D + 2) = 26 624 collisions for 24 inputs
+    n_base: 1024                 #   Saltelli base sample N (power of 2): N (D + 2) = 27 648 collisions for 25 inputs
     nested_n_base: [128, 256, 512]  #   the indices also at these N, from the first N (D + 2) collisions (convergence)
     condition: {striking.speed_kmh: 48.0}  # impact conditions (scenario keys): the paper's example
     bootstrap: 200               #   bootstrap resamples of the index intervals

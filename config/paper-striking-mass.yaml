@@ -87,7 +87,7 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
   inputs: sedan-2001             # distributions with sources: bundled name (sidecrash/data/uncertainty/) or YAML file
   seed: 20261216                 # seed of the Sobol and Latin-hypercube designs
   sensitivity:                   # Sobol indices at fixed impact conditions
-    n_base: 64                   #   Saltelli base sample N (power of 2): N (D + 2) = 1664 collisions for 24 inputs
+    n_base: 64                   #   Saltelli base sample N (power of 2): N (D + 2) = 1728 collisions for 25 inputs
     nested_n_base: [16, 32]      #   the indices also at these N (the default config's 128, 256 and 512 exceed n_base)
     condition: {striking.speed_kmh: 48.0}  # impact conditions (scenario keys): the paper's example
     bootstrap: 200               #   bootstrap resamples of the index intervals
