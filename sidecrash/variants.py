@@ -224,7 +224,9 @@ def run_variants(name_or_path: str | Path, out_dir: str | Path, only: Sequence[s
     Writes, in ``out_dir``: ``spec-<variant>.yaml`` (the edited spec), ``<variant>.yaml`` (its
     fitted parameter set), ``comparison.csv`` (:func:`compare_parameter_sets`) and
     ``comparison.md`` (:func:`comparison_markdown`), each atomically. ``only`` restricts the
-    run to the named variants (an unknown name is an :class:`InputError`).
+    run to the named variants (an unknown name is an :class:`InputError`). Every chosen
+    variant's edits are checked first: a bad one is an :class:`InputError` before anything is
+    written.
     """
     from .atomic import atomic_write_csv, atomic_write_text
 
@@ -236,6 +238,11 @@ def run_variants(name_or_path: str | Path, out_dir: str | Path, only: Sequence[s
             if name not in known:
                 raise InputError("variants", name, "one of: " + ", ".join(known))
         chosen = [v for v in chosen if v["name"] in only]
+    # Every variant's edits are checked before the first fit, so that a bad one further down
+    # the file stops the run before anything is written.
+    spec_data = read_yaml_file(load_spec(data["spec"]).path, "spec")
+    for variant in chosen:
+        variant_spec(spec_data, variant)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     sets = {}

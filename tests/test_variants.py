@@ -157,3 +157,14 @@ def test_the_tool_names_bad_input_in_one_line_and_exits_2(tmp_path, args, field)
     assert run.returncode == 2
     assert field in run.stderr and "Traceback" not in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert not out.exists()  # no partial output
+
+
+def test_a_bad_variant_further_down_stops_the_run_before_any_fit(tmp_path):
+    path = tmp_path / "v.yaml"
+    path.write_text(yaml.safe_dump({"spec": "sedan-2001", "variants": [
+        {"name": "A", "description": "fine"},
+        {"name": "B", "description": "a new parameter without its initial value",
+         "parameters": {"front_recovery_ratio": {"bounds": [0.02, 0.6]}}}]}))
+    with pytest.raises(InputError, match="variant B:"):
+        run_variants(path, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
