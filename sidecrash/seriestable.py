@@ -514,6 +514,41 @@ def march_split(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps):
     return force, c_a
 
 
+#: Rows of :func:`march_into`'s lane state ``s`` (one lane per pair): the split c [m], f_A(c)
+#: [N/m] and the step's force f [N/m]; the weights of stage 1's three points (f_B at d_i - c,
+#: f_A at c + h, f_B at d_i - c - h) [-] and the values there [N/m]; the falsi bracket a, b [m],
+#: g(a), g(b), f_A(a), f_A(b) [N/m]; the secant point m [m], the weights of its two points [-],
+#: f_A(m) and g(m) [N/m]. Module constants: numba freezes them, so the rows' distances stay
+#: known to the compiler.
+(_C, _FA_C, _F, _W_B_LO, _W_A_HI, _W_B_HI, _FB_LO, _FA_HI, _FB_HI, _A, _B, _G_A, _G_B, _FA_A, _FA_B, _M, _W_A_M,
+ _W_B_M, _FA_M, _G_M) = range(20)
+_N_STATE = 20
+#: Rows of its table indices ``idx``: of stage 1's three points and of the secant point's two.
+_I_B_LO, _I_A_HI, _I_B_HI, _I_A_M, _I_B_M = range(5)
+_N_INDEX = 5
+#: Rows of ``start`` (the first entry of the lane's f_A and f_B curve in the flat tables) and
+#: of ``flag`` (the lane is in the falsi this step; it goes on).
+_START_A, _START_B = 0, 1
+_IN_FALSI, _GOES_ON = 0, 1
+
+
+@numba.njit(**_INLINE)
+def _point_at(c, top, step_m, start, last):
+    """:func:`_grid_point` of the crush c [m] clipped to the grid [0, top] and divided by its
+    step: the reference's interpolation point, its index and weight."""
+    return _grid_point(min(max(c, 0.0), top) / step_m, start, last)
+
+
+@numba.njit(**_INLINE)
+def _pack_lanes(flag, todo, n_pairs):
+    """The lanes that go on (``flag[_GOES_ON]``) packed into the front of ``todo``; their count."""
+    n_todo = 0
+    for k in range(n_pairs):
+        todo[n_todo] = np.uint64(k)
+        n_todo += int(flag[_GOES_ON, k])
+    return n_todo
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_pair, force, c_a):
     """The irreversible march of every distinct pair k written into ``force`` and ``c_a``: the
@@ -575,17 +610,11 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
     for r in range(row_of_pair.size):
         if first[row_of_pair[r]] < 0:
             first[row_of_pair[r]] = r
-    # The lanes' state, one row per quantity (rows of _LANES: known distances):
-    # 0 c [m], 1 f_A(c) [N/m], 2 the step's f [N/m]; 3-5 the weights of stage 1's points
-    # and 6-8 the values there; the falsi bracket: 9 a, 10 b [m], 11 g(a), 12 g(b), 13 f_A(a),
-    # 14 f_A(b) [N/m]; 15 the secant point m [m], 16-17 the weights of its two points,
-    # 18 f_A(m), 19 g(m) [N/m].
-    s = np.zeros((20, _LANES))
-    # Table indices: 0-2 of stage 1's points, 3-4 of the secant point's; the first entry of
-    # the lane's f_A and f_B curve (signed, as the offsets added to it).
-    idx = np.zeros((5, _LANES), np.uint64)
+    # The lanes' state, one row per quantity (rows of _LANES: known distances), rows named by
+    # the constants above the function.
+    s = np.zeros((_N_STATE, _LANES))
+    idx = np.zeros((_N_INDEX, _LANES), np.uint64)
     start = np.zeros((2, _LANES), np.int64)
-    # 0 the lane is in the falsi this step, 1 it goes on.
     flag = np.zeros((2, _LANES), np.bool_)
     todo = np.zeros(_LANES, np.uint64)  # the lanes that go on
     for base in range(0, n_all, _LANES):
@@ -595,97 +624,91 @@ def march_into(d_m, step_m, fa_tab, fb_tab, ia, ib, f0, c0, falsi_steps, row_of_
         idx[:, :] = 0
         start[:, :] = 0
         for k in range(n_pairs):
-            start[0, k], start[1, k] = ia[base + k] * n_grid, ib[base + k] * n_grid
-            s[0, k] = c0[base + k]
-            p, w = _grid_point(min(max(c0[base + k], 0.0), top) / step_m, start[0, k], last)
-            s[1, k] = _read(fa, p, w)
+            start[_START_A, k], start[_START_B, k] = ia[base + k] * n_grid, ib[base + k] * n_grid
+            s[_C, k] = c0[base + k]
+            p, w = _point_at(c0[base + k], top, step_m, start[_START_A, k], last)
+            s[_FA_C, k] = _read(fa, p, w)
             force[first[base + k], 0] = f0[base + k]
             c_a[first[base + k], 0] = c0[base + k]
         if n > 1:
             di = d_m[1]
             for k in range(lanes):  # 1 of the first step
-                lo = s[0, k]
+                lo = s[_C, k]
                 hi = lo + h
-                idx[0, k], s[3, k] = _grid_point(min(max(di - lo, 0.0), top) / step_m, start[1, k], last)
-                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
-                idx[2, k], s[5, k] = _grid_point(min(max(di - hi, 0.0), top) / step_m, start[1, k], last)
+                idx[_I_B_LO, k], s[_W_B_LO, k] = _point_at(di - lo, top, step_m, start[_START_B, k], last)
+                idx[_I_A_HI, k], s[_W_A_HI, k] = _point_at(hi, top, step_m, start[_START_A, k], last)
+                idx[_I_B_HI, k], s[_W_B_HI, k] = _point_at(di - hi, top, step_m, start[_START_B, k], last)
         for i in range(1, n):
             di = d_m[i]
             for k in range(n_pairs):  # 2
-                s[6, k] = _read(fb, idx[0, k], s[3, k])  # f_B(d_i - c)
-                s[7, k] = _read(fa, idx[1, k], s[4, k])  # f_A(c + h)
-                s[8, k] = _read(fb, idx[2, k], s[5, k])  # f_B(d_i - c - h)
+                s[_FB_LO, k] = _read(fb, idx[_I_B_LO, k], s[_W_B_LO, k])  # f_B(d_i - c)
+                s[_FA_HI, k] = _read(fa, idx[_I_A_HI, k], s[_W_A_HI, k])  # f_A(c + h)
+                s[_FB_HI, k] = _read(fb, idx[_I_B_HI, k], s[_W_B_HI, k])  # f_B(d_i - c - h)
             for k in range(lanes):  # 3
-                lo = s[0, k]
+                lo = s[_C, k]
                 hi = lo + h
-                fc, fb_lo, fa_hi = s[1, k], s[6, k], s[7, k]
+                fc, fb_lo, fa_hi = s[_FA_C, k], s[_FB_LO, k], s[_FA_HI, k]
                 g_lo = fc - fb_lo
-                g_hi = fa_hi - s[8, k]
+                g_hi = fa_hi - s[_FB_HI, k]
                 hold = g_lo >= 0.0
                 crush = (not hold) & (g_hi <= 0.0)
-                s[9, k], s[10, k], s[11, k], s[12, k], s[13, k], s[14, k] = lo, hi, g_lo, g_hi, fc, fa_hi
+                s[_A, k], s[_B, k], s[_G_A, k], s[_G_B, k], s[_FA_A, k], s[_FA_B, k] = lo, hi, g_lo, g_hi, fc, fa_hi
                 on = not (hold | crush)
-                flag[0, k] = on
-                flag[1, k] = on
-                s[0, k] = hi if crush else lo
-                s[1, k] = fa_hi if crush else fc
-                s[2, k] = fb_lo if hold else fa_hi
+                flag[_IN_FALSI, k] = on
+                flag[_GOES_ON, k] = on
+                s[_C, k] = hi if crush else lo
+                s[_FA_C, k] = fa_hi if crush else fc
+                s[_F, k] = fb_lo if hold else fa_hi
                 m = lo - g_lo * (hi - lo) / (g_hi - g_lo)
-                s[15, k] = m
-                idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
-                idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
-            n_todo = 0
-            for k in range(n_pairs):
-                todo[n_todo] = np.uint64(k)
-                n_todo += int(flag[1, k])
+                s[_M, k] = m
+                idx[_I_A_M, k], s[_W_A_M, k] = _point_at(m, top, step_m, start[_START_A, k], last)
+                idx[_I_B_M, k], s[_W_B_M, k] = _point_at(di - m, top, step_m, start[_START_B, k], last)
+            n_todo = _pack_lanes(flag, todo, n_pairs)
             for _ in range(falsi_steps if n_todo > 0 else 0):  # 4
                 for q in range(n_todo):
                     k = todo[q]
-                    fm = _read(fa, idx[3, k], s[16, k])
-                    s[18, k] = fm
-                    s[19, k] = fm - _read(fb, idx[4, k], s[17, k])
+                    fm = _read(fa, idx[_I_A_M, k], s[_W_A_M, k])
+                    s[_FA_M, k] = fm
+                    s[_G_M, k] = fm - _read(fb, idx[_I_B_M, k], s[_W_B_M, k])
                 for k in range(lanes):
-                    a, b, ga, gb, m, gm, fm = s[9, k], s[10, k], s[11, k], s[12, k], s[15, k], s[19, k], s[18, k]
-                    f_a, f_b = s[13, k], s[14, k]
-                    on = flag[1, k] & (m != a) & (m != b)
+                    a, b, ga, gb, m, gm, fm = s[_A, k], s[_B, k], s[_G_A, k], s[_G_B, k], s[_M, k], s[_G_M, k], s[_FA_M, k]
+                    f_a, f_b = s[_FA_A, k], s[_FA_B, k]
+                    on = flag[_GOES_ON, k] & (m != a) & (m != b)
                     left = on & (gm < 0.0)
                     right = on & (not gm < 0.0)
                     a = m if left else a
                     b = m if right else b
                     ga = gm if left else ga
                     gb = gm if right else gb
-                    s[9, k], s[10, k], s[11, k], s[12, k] = a, b, ga, gb
-                    s[13, k] = fm if left else f_a
-                    s[14, k] = fm if right else f_b
-                    flag[1, k] = on & (not gb - ga <= 0.0)
+                    s[_A, k], s[_B, k], s[_G_A, k], s[_G_B, k] = a, b, ga, gb
+                    s[_FA_A, k] = fm if left else f_a
+                    s[_FA_B, k] = fm if right else f_b
+                    flag[_GOES_ON, k] = on & (not gb - ga <= 0.0)
                     m = a - ga * (b - a) / (gb - ga)
-                    s[15, k] = m
-                    idx[3, k], s[16, k] = _grid_point(min(max(m, 0.0), top) / step_m, start[0, k], last)
-                    idx[4, k], s[17, k] = _grid_point(min(max(di - m, 0.0), top) / step_m, start[1, k], last)
-                n_todo = 0
-                for k in range(n_pairs):
-                    todo[n_todo] = np.uint64(k)
-                    n_todo += int(flag[1, k])
+                    s[_M, k] = m
+                    idx[_I_A_M, k], s[_W_A_M, k] = _point_at(m, top, step_m, start[_START_A, k], last)
+                    idx[_I_B_M, k], s[_W_B_M, k] = _point_at(di - m, top, step_m, start[_START_B, k], last)
+                n_todo = _pack_lanes(flag, todo, n_pairs)
                 if n_todo == 0:
                     break
             dn = d_m[i + 1] if i + 1 < n else di
             for k in range(lanes):  # 5, and the next step's 1
-                ga, gb, a, b, f_a, f_b = s[11, k], s[12, k], s[9, k], s[10, k], s[13, k], s[14, k]
-                c_old, fc_old, f_old, on = s[0, k], s[1, k], s[2, k], flag[0, k]
+                ga, gb, a, b, f_a, f_b = s[_G_A, k], s[_G_B, k], s[_A, k], s[_B, k], s[_FA_A, k], s[_FA_B, k]
+                c_old, fc_old, f_old, on = s[_C, k], s[_FA_C, k], s[_F, k], flag[_IN_FALSI, k]
                 use_a = abs(ga) <= abs(gb)
                 c = a if use_a else b
                 f = f_a if use_a else f_b
                 c = c if on else c_old
-                s[0, k] = c
-                s[1, k] = f if on else fc_old
-                s[2, k] = f if on else f_old
+                s[_C, k] = c
+                s[_FA_C, k] = f if on else fc_old
+                s[_F, k] = f if on else f_old
                 hi = c + h
-                idx[0, k], s[3, k] = _grid_point(min(max(dn - c, 0.0), top) / step_m, start[1, k], last)
-                idx[1, k], s[4, k] = _grid_point(min(max(hi, 0.0), top) / step_m, start[0, k], last)
-                idx[2, k], s[5, k] = _grid_point(min(max(dn - hi, 0.0), top) / step_m, start[1, k], last)
+                idx[_I_B_LO, k], s[_W_B_LO, k] = _point_at(dn - c, top, step_m, start[_START_B, k], last)
+                idx[_I_A_HI, k], s[_W_A_HI, k] = _point_at(hi, top, step_m, start[_START_A, k], last)
+                idx[_I_B_HI, k], s[_W_B_HI, k] = _point_at(dn - hi, top, step_m, start[_START_B, k], last)
             for k in range(n_pairs):
-                c_a[first[base + k], i] = s[0, k]
-                force[first[base + k], i] = s[2, k]
+                c_a[first[base + k], i] = s[_C, k]
+                force[first[base + k], i] = s[_F, k]
     for r in range(row_of_pair.size):
         k = row_of_pair[r]
         if first[k] != r:
