@@ -294,6 +294,7 @@ def apply_parameters(params: Mapping[str, Any], spec: CalibrationSpec, values: M
         out["dummy"]["links"][TORSO_DOOR_LINK]["k_N_per_m"] = v["torso_door_stiffness_N_per_m"]
     return out
 
+
 #: Every parameter name :func:`apply_parameters` reads: a spec's parameter of another name would
 #: be fitted without effect, so :func:`load_spec` refuses it.
 KNOWN_PARAMETERS = frozenset({
@@ -463,16 +464,15 @@ def side_test_scenario(params: Mapping[str, Any], probe: Mapping[str, Any]) -> S
 
 def side_test_metrics(params: Mapping[str, Any], spec: CalibrationSpec) -> dict[str, float]:
     """The side-test targets' achieved values: for each probe ``p`` of ``side_test_probes``,
-    ``p_<quantity>`` of :func:`sidecrash.sidetests.struck_lateral_kinematics` and of
-    :func:`sidecrash.sidetests.model_quantities`."""
+    ``p_<quantity>`` of :func:`sidecrash.sidetests.model_quantities` (which includes
+    :func:`sidecrash.sidetests.struck_lateral_kinematics`)."""
     from .simulation import simulate
-    from .sidetests import model_quantities, struck_lateral_kinematics
+    from .sidetests import model_quantities
 
     m: dict[str, float] = {}
     for name, probe in spec.side_test_probes.items():
         result = simulate(side_test_scenario(params, probe))
-        quantities = {**struck_lateral_kinematics(result), **model_quantities(result, params)}
-        m.update({f"{name}_{k}": float(v) for k, v in quantities.items()})
+        m.update({f"{name}_{k}": float(v) for k, v in model_quantities(result, params).items()})
     return m
 
 

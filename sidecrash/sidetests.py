@@ -103,7 +103,7 @@ def model_quantities(result, params: Mapping[str, Any] | None = None) -> dict[st
         The run's parameter set (default: loaded from the result's scenario).
     """
     s, ts = result.summary, result.timeseries
-    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    side = _struck_side_sign(result)
     psi = ts["psi_B_rad"].to_numpy()
     lateral = side * (-(ts["x_A_m"] - ts["x_B_m"]).to_numpy() * np.sin(psi) + (ts["y_A_m"] - ts["y_B_m"]).to_numpy() * np.cos(psi))
     approach = lateral[0] - lateral
@@ -179,6 +179,12 @@ def filtered_as_recorded(t_s: np.ndarray, x: np.ndarray, cfc_class: int) -> np.n
     return cfc_filter(t, padded, cfc_class)[n_pre:]
 
 
+def _struck_side_sign(result) -> float:
+    """+1 for a left-side impact, -1 for a right-side one: the sign that turns the struck car's
+    lateral axis and heading into "away from the striking body" (as the simulation's set-up)."""
+    return 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+
+
 def _first_crossing_s(t_s: np.ndarray, v: np.ndarray, level: float) -> float:
     """First time [s] at which v reaches ``level``, interpolated linearly between the steps."""
     i = int(np.argmax(v >= level))
@@ -205,7 +211,7 @@ def struck_lateral_kinematics(result) -> dict[str, float]:
         ``t_separation_ms`` (the separation, or the end of the run when the cars still touch).
     """
     s, ts = result.summary, result.timeseries
-    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    side = _struck_side_sign(result)
     t = ts["t_s"].to_numpy()
     psi = ts["psi_B_rad"].to_numpy()
     v = -side * (-np.sin(psi) * ts["vx_B_m_s"].to_numpy() + np.cos(psi) * ts["vy_B_m_s"].to_numpy())
@@ -257,7 +263,7 @@ def barrier_and_yaw_kinematics(result) -> dict[str, float]:
     from .signals import integrate
 
     ts = result.timeseries
-    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    side = _struck_side_sign(result)
     t = ts["t_s"].to_numpy()
     a = ts["a_long_A_m_s2"].to_numpy()
     decel = filtered_as_recorded(t, -a / G_ACCEL_m_s2, TEST_PULSE_CFC)
@@ -353,7 +359,7 @@ def accelerometer_crush(t_s: np.ndarray, a_barrier_m_s2: np.ndarray, a_struck_m_
     before = t < t_c
     t_in = np.concatenate([t[before], [t_c]])
     w_in = np.concatenate([w[before], [float(np.interp(t_c, t, w))]])
-    crush = float(np.sum(0.5 * (w_in[1:] + w_in[:-1]) * np.diff(t_in)))
+    crush = float(integrate(t_in, w_in)[-1])  # the closing speed integrated to t_c
     return {"t_max_crush_ms": 1e3 * t_c, "dynamic_crush_mm": 1e3 * crush, "rule": rule, "closing_min_m_s": least}
 
 
@@ -362,7 +368,7 @@ def accelerometer_crush_of(result) -> dict[str, float]:
     the struck car's lateral CG acceleration (both in their own axes) and the striking speed of
     the scenario (a barrier's travel speed)."""
     ts = result.timeseries
-    side = 1.0 if result.scenario["impact"]["side"] == "left" else -1.0
+    side = _struck_side_sign(result)
     return accelerometer_crush(ts["t_s"].to_numpy(), ts["a_long_A_m_s2"].to_numpy(),
                                -side * ts["a_lat_B_m_s2"].to_numpy(),
                                float(result.scenario["striking"]["speed_kmh"]) * KMH_TO_M_S)
