@@ -2,7 +2,7 @@
 
 The variants are edits of the bundled spec listed in
 ``sidecrash/data/calibration/variants/<spec>.yaml`` (sidecrash.variants). Each is fitted with
-``sidecrash calibrate``'s deterministic fit (16-32 s each here) and the fitted sets are compared
+``sidecrash calibrate``'s deterministic fit (about 23 s each here at load 1.0, 2026-12-25) and the fitted sets are compared
 on every calibration metric and on risk curves fitted over a grid of their own collisions.
 
 Run: ``.venv/bin/python tools/calibration_variants.py [--variants sedan-2001] [--out DIR] [NAME ...]``
