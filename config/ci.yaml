@@ -68,8 +68,9 @@ uncertainty:                     # a small uncertainty study for CI (tests/test_
   inputs: sedan-2001             # bundled distributions
   seed: 20261216                 # seed of the designs
   sensitivity:
-    n_base: 4                    #   4 x (25 + 2) = 108 collisions
-    nested_n_base: [2]           #   the indices also at N = 2 (the first 54 collisions)
+    n_base: 8                    #   8 x (25 + 2) = 216 collisions
+    replicates: 2                #   two scrambled Sobol' designs of 4 base points: intervals from their spread
+    nested_n_base: [4]           #   the indices also at N = 4 (the first 2 base points of each, 108 collisions)
     condition: {striking.speed_kmh: 48.0}
     bootstrap: 50                #   bootstrap resamples
     confidence_level: 0.95       #   level [-]
@@ -78,7 +79,7 @@ uncertainty:                     # a small uncertainty study for CI (tests/test_
     vehicles: [{}]               #   the input file's cars
     striking_speed_kmh: [40.0, 60.0]
     struck_mass_kg: [1500.0, 3500.0]
-  chunk_size: 54                 # collisions per job (104 + 16 = 120 in 3 jobs)
+  chunk_size: 116                # collisions per job (216 + 16 = 232 in 2 jobs)
 
 cluster:                         # estimates for cluster runs (profiles/slurm); results never depend on them
   scenario_cpu_s: 1.0            # CPU time of one collision at 300 RK4 steps [s] (measured 0.58 s idle, 0.95 s loaded)

@@ -476,7 +476,8 @@ COLUMN_GROUPS: dict[str, dict[str, str]] = {
     "uncertainty design": {
         "row": "row of the design",
         "kind": "sensitivity (Saltelli design) or bands (Latin hypercube draws)",
-        "sample": "row of the SALib sample",
+        "sample": "row of the sensitivity sample (the draw of a bands row)",
+        "replicate": "scrambled Sobol' replicate of a sensitivity row (-1 for bands rows)",
         "draw": "draw of the bands design (-1 for sensitivity rows)",
         "condition": "impact condition of a bands row (-1 for sensitivity rows)",
         "<input>": "the uncertain input's sampled value (a factor or a value, as its file says)",
@@ -506,10 +507,14 @@ COLUMN_GROUPS: dict[str, dict[str, str]] = {
     "sensitivity": {
         "output": "output column the indices are of", "input": "uncertain input",
         "N": "Saltelli base sample size of the indices (the first N (D + 2) collisions of the design)",
+        "replicates": "scrambled Sobol' replicates the N base points are split into",
+        "interval": "what the intervals are: replicate-t (the replicates' Student-t interval) or bootstrap (SALib's)",
         "S1_half_width": "half-width of the S1 interval", "ST_half_width": "half-width of the ST interval",
-        "S1": "first-order Sobol index", "S1_low": "lower end of its bootstrap interval",
-        "S1_high": "upper end of its bootstrap interval", "ST": "total Sobol index",
-        "ST_low": "lower end of its bootstrap interval", "ST_high": "upper end of its bootstrap interval",
+        "S1": "first-order Sobol index (the replicates' mean)", "S1_low": "lower end of its interval",
+        "S1_high": "upper end of its interval", "ST": "total Sobol index (the replicates' mean)",
+        "ST_low": "lower end of its interval", "ST_high": "upper end of its interval",
+        "S1_bootstrap_half_width": "half-width of SALib's bootstrap interval of S1 over all N (D + 2) rows, as if independent draws",
+        "ST_bootstrap_half_width": "half-width of SALib's bootstrap interval of ST over all N (D + 2) rows, as if independent draws",
     },
     "sufficiency": {
         "region": "body region", "ais_level": "AIS level", "n": "scenarios fitted",

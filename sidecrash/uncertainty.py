@@ -5,13 +5,19 @@ What is not known is data: a YAML file of distributions (``sidecrash/data/uncert
 checked against ``sidecrash/data/schemas/uncertainty.schema.yaml``), each with the parameter-set values or scenario keys it
 acts on and a source or a stated reason. From it:
 
-* **sensitivity** at fixed impact conditions: a Saltelli design (SALib's Sobol sequence,
-  seeded) and first-order and total Sobol indices with bootstrap intervals
-  (:func:`sobol_indices`, SALib; tested on the Ishigami function against its closed form) of
-  E_SI, W_DB, HIC36, rib deflection and every body region's risk, at the design's base sample
-  N and at the smaller N of ``nested_n_base``: the first n base points of a Saltelli design of
-  N are the Saltelli design of n with the same seed (a Sobol sequence's first 2^m points are
-  a net of their own), so the convergence costs no extra collision (:func:`sensitivity_table`);
+* **sensitivity** at fixed impact conditions: a Saltelli design (SALib's scrambled Sobol'
+  sequence, seeded) and first-order and total Sobol indices (:func:`sobol_indices`, SALib;
+  tested on the Ishigami function against its closed form) of E_SI, W_DB, HIC36, rib
+  deflection and every body region's risk, at the design's base sample N and at the smaller N
+  of ``nested_n_base``: the first n base points of a Saltelli design of N are the Saltelli
+  design of n with the same seed (a Sobol' sequence's first 2^m points are a net of their
+  own), so the convergence costs no extra collision (:func:`sensitivity_table`). With
+  ``replicates`` r > 1 the design is r independently scrambled Sobol' designs of N / r base
+  points each (:func:`sensitivity_sample`), and the intervals are those of randomised
+  quasi-Monte Carlo: the replicates' mean and its Student-t interval
+  (:func:`replicate_indices`). SALib's bootstrap, which resamples the rows as if they were
+  independent random draws, is given beside it; on a Sobol' design it overstates the error
+  (tested on the Ishigami function);
 * **risk bands**: a Latin hypercube of parameter draws (seeded), each simulated on a grid of
   impact conditions (striking and struck vehicle classes, masses and speeds, spanning the
   default study's E_SI) and fitted with eq. 27 on its own (:func:`draw_fits`: the collisions in
@@ -57,7 +63,7 @@ __all__ = [
     "UNCERTAINTY_DIR", "DEFAULT_UNCERTAINTY", "SENSITIVITY_OUTPUTS", "BAND_COVERAGE", "UncertainInput",
     "InputSet", "load_inputs", "salib_problem", "central_values", "apply_sample", "band_conditions", "design", "design_size",
     "run_design_chunk", "sensitivity_sizes",
-    "sobol_indices", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
+    "sobol_indices", "sensitivity_sample", "replicate_seed", "replicate_indices", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
     "write_design", "read_design_chunk", "write_design_chunk", "gather_runs", "write_analysis", "write_sufficiency",
 ]
 
@@ -74,6 +80,12 @@ DEFAULT_UNCERTAINTY: dict[str, Any] = section_defaults("uncertainty")
 #: recovery inputs act after the largest crush.
 SENSITIVITY_OUTPUTS = (E_SI_kJ, W_DB_kJ, "HIC36", "rib_deflection_mm", "P_head_AIS3", "P_torso_AIS3",
                        "P_abdomen_AIS3", "P_pelvis_AIS3", "P_joint_AIS4", "restitution", "intrusion_residual_m")
+
+#: Seed step between the scrambled Sobol' replicates of the sensitivity design: replicate k is
+#: seeded ``seed + k * REPLICATE_SEED_STEP`` (k = 0 is the seed itself, so that one replicate is
+#: the single design of earlier versions), clear of the bands' ``seed + 1`` and the bootstrap's
+#: ``seed + 10 + k``.
+REPLICATE_SEED_STEP = 1000
 
 #: A band is drawn at an E_SI only where at least this share of the draws have data around it [-].
 BAND_COVERAGE = 0.9
@@ -342,34 +354,36 @@ def _json_float(x: float) -> str:
 def design(config: Mapping[str, Any]) -> pd.DataFrame:
     """The seeded design: one row per collision.
 
-    Columns: ``kind`` (sensitivity or bands), ``sample`` (row of the SALib sample), ``draw`` and
-    ``condition`` (bands), the input values (one column per input), the condition's scenario
+    Columns: ``kind`` (sensitivity or bands), ``sample`` (row of the sensitivity sample,
+    :func:`sensitivity_sample`, or the draw of a bands row), ``replicate`` (the scrambled Sobol'
+    replicate of a sensitivity row, -1 for bands), ``draw`` and ``condition`` (bands), the input values (one column per input), the condition's scenario
     keys (``condition.<key>``) and ``scenario_json``.
     """
-    from SALib.sample import latin, sobol
+    from SALib.sample import latin
 
     inputs = load_inputs(config["inputs"])
     problem = salib_problem(inputs)
     params = load_parameter_set(inputs.params)
     seed = int(config["seed"])
     sens, bands = config["sensitivity"], config["bands"]
+    sensitivity_sizes(sens)  # n_base and replicates checked before the sample is drawn
     rows = []
-    x_sens = sobol.sample(problem, int(sens["n_base"]), calc_second_order=False, seed=seed)
+    x_sens, replicate = sensitivity_sample(problem, int(sens["n_base"]), int(sens["replicates"]), seed)
     sens_condition = dict(sens["condition"])
-    for k, x in enumerate(x_sens):
-        rows.append(("sensitivity", k, -1, -1, x, sens_condition))
+    for k, (x, r) in enumerate(zip(x_sens, replicate)):
+        rows.append(("sensitivity", k, int(r), -1, -1, x, sens_condition))
     x_bands = latin.sample(problem, int(bands["n_draws"]), seed=seed + 1)
     conditions = band_conditions(bands)
     for d, x in enumerate(x_bands):
         for c, cond in enumerate(conditions):
-            rows.append(("bands", d, d, c, x, cond))
+            rows.append(("bands", d, -1, d, c, x, cond))
     templates: dict[str, _Template] = {}
     records = []
-    for kind, sample, draw, cond_id, x, cond in rows:
+    for kind, sample, rep, draw, cond_id, x, cond in rows:
         key = json.dumps(cond, sort_keys=True)
         if key not in templates:
             templates[key] = _Template(params, cond, inputs)
-        record = {"kind": kind, "sample": sample, "draw": draw, "condition": cond_id}
+        record = {"kind": kind, "sample": sample, "replicate": rep, "draw": draw, "condition": cond_id}
         record.update({name: float(v) for name, v in zip(inputs.names, x)})
         record.update({f"condition.{k}": v for k, v in cond.items()})
         record["scenario_json"] = templates[key].text(x)
@@ -427,16 +441,121 @@ def sobol_indices(problem: Mapping[str, Any], y: np.ndarray, seed: int, bootstra
 
 def sensitivity_sizes(sensitivity: Mapping[str, Any]) -> list[int]:
     """The base sample sizes N of the Sobol table: ``nested_n_base`` below ``n_base``, then
-    ``n_base`` (ascending, each once)."""
+    ``n_base`` (ascending, each once).
+
+    Each N is r times a power of 2 of at least 2, r = ``replicates`` (1 when absent): N / r base
+    points per scrambled Sobol' replicate, a balanced size of the sequence."""
+    r = int(sensitivity.get("replicates", 1))
     n = int(sensitivity["n_base"])
-    if not _power_of_two(n):
-        raise InputError("uncertainty.sensitivity.n_base", n, "a power of 2 (the Sobol sequence's balanced sizes)")
+    if r < 1:
+        raise InputError("uncertainty.sensitivity.replicates", r, "a whole number of at least 1")
+    if not (n % r == 0 and n // r >= 2 and _power_of_two(n // r)):
+        field = "uncertainty.sensitivity.n_base" if r == 1 else "uncertainty.sensitivity.replicates"
+        value = n if r == 1 else f"{r} replicates of n_base = {n}"
+        raise InputError(field, value, "n_base = replicates x a power of 2 of at least 2 (each replicate a balanced "
+                                       "size of the Sobol' sequence)")
     nested = sorted({int(m) for m in sensitivity.get("nested_n_base", [])})
-    bad = [m for m in nested if not (2 <= m < n and _power_of_two(m))]
+    bad = [m for m in nested if not (m < n and m % r == 0 and m // r >= 2 and _power_of_two(m // r))]
     if bad:
         raise InputError("uncertainty.sensitivity.nested_n_base", bad,
+                         f"sizes below n_base = {n} of {r} x a power of 2 of at least 2 (first points of each "
+                         "replicate's design)" if r > 1 else
                          f"powers of 2 from 2 to below n_base = {n} (first points of its design)")
     return [*nested, n]
+
+
+def replicate_seed(seed: int, replicate: int) -> int:
+    """Seed of a scrambled Sobol' replicate of the sensitivity design (:data:`REPLICATE_SEED_STEP`)."""
+    return int(seed) + int(replicate) * REPLICATE_SEED_STEP
+
+
+def sensitivity_sample(problem: Mapping[str, Any], n_base: int, replicates: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """The sensitivity design: ``replicates`` independently scrambled Saltelli designs of
+    ``n_base / replicates`` base points each (SALib's Sobol' sample, seeded by
+    :func:`replicate_seed`), interleaved base point by base point.
+
+    The rows go base point j = 0, 1, ... of replicate 0, 1, ..., r - 1 in turn, each base point
+    a block of D + 2 rows (A, the D columns of A with one from B, then B, as SALib's rows), so
+    the first N (D + 2) rows hold the first N / r base points of every replicate: each
+    replicate's design at N / r with the same seed (a Sobol' sequence's first 2^m points are a
+    net of their own). One replicate is SALib's single design at ``seed``.
+
+    Returns
+    -------
+    (ndarray (n_base (D + 2), D), ndarray (n_base (D + 2),))
+        The input values and each row's replicate.
+    """
+    from SALib.sample import sobol
+
+    r = int(replicates)
+    n = int(n_base) // r
+    d = int(problem["num_vars"])
+    step = d + 2
+    blocks = [sobol.sample(dict(problem), n, calc_second_order=False, seed=replicate_seed(seed, k)).reshape(n, step, d)
+              for k in range(r)]
+    x = np.stack(blocks, axis=1).reshape(n * r * step, d)
+    replicate = np.broadcast_to(np.arange(r)[None, :, None], (n, r, step)).reshape(-1)
+    return x, replicate.copy()
+
+
+def replicate_indices(problem: Mapping[str, Any], y: np.ndarray, replicate: np.ndarray,
+                      confidence_level: float = 0.95) -> pd.DataFrame:
+    """Sobol indices of randomised quasi-Monte Carlo: the mean of the indices of r independently
+    scrambled Saltelli designs and its Student-t interval.
+
+    Each replicate's S1 and ST are SALib's estimators on its rows (Saltelli et al. 2010, the
+    total index after Jansen 1999). The replicates are independent and each is an unbiased
+    sample of the scrambled sequence (Owen 1997, "Scrambled net variance for integrals of smooth
+    functions", Ann. Stat. 25(4), 1541-1562), so the error of their mean is estimated from
+    their spread: mean +- t_{(1 + level) / 2, r - 1} s / sqrt(r), with s the replicates'
+    standard deviation (L'Ecuyer and Lemieux 2002, "Recent advances in randomized quasi-Monte
+    Carlo methods", in Modeling Uncertainty, Springer, 419-474). A bootstrap over the rows
+    (:func:`sobol_indices`) treats them as independent random draws instead, which a Sobol'
+    design's are not.
+
+    Parameters
+    ----------
+    problem : dict
+        The SALib problem.
+    y : ndarray
+        The output of every row [the output's unit].
+    replicate : ndarray of int, same length
+        Each row's replicate (rows of one replicate in their design order).
+    confidence_level : float
+        Level of the intervals [-].
+
+    Returns
+    -------
+    DataFrame
+        One row per input: ``input``, ``S1``, ``S1_low``, ``S1_high``, ``ST``, ``ST_low``,
+        ``ST_high``.
+    """
+    from SALib.analyze import sobol
+    from scipy.stats import t as student_t
+
+    y = np.asarray(y, dtype=float)
+    replicate = np.asarray(replicate)
+    if not np.all(np.isfinite(y)):
+        raise InputError("sensitivity output", "non-finite values", "finite outputs for every sample")
+    labels = np.unique(replicate)
+    if labels.size < 2:
+        raise InputError("uncertainty.sensitivity.replicates", int(labels.size),
+                         "at least 2 replicates for an interval from their spread")
+    s1, st = [], []
+    for label in labels:
+        # The bootstrap's seed does not enter the point estimates, which alone are kept here.
+        r = sobol.analyze(dict(problem), y[replicate == label], calc_second_order=False, num_resamples=10,
+                          seed=1)
+        s1.append(np.asarray(r["S1"], dtype=float))
+        st.append(np.asarray(r["ST"], dtype=float))
+    s1, st = np.array(s1), np.array(st)
+    k = labels.size
+    q = float(student_t.ppf(0.5 + float(confidence_level) / 2, k - 1))
+    half_s1 = q * s1.std(axis=0, ddof=1) / math.sqrt(k)
+    half_st = q * st.std(axis=0, ddof=1) / math.sqrt(k)
+    m1, mt = s1.mean(axis=0), st.mean(axis=0)
+    return pd.DataFrame({"input": list(problem["names"]), "S1": m1, "S1_low": m1 - half_s1, "S1_high": m1 + half_s1,
+                         "ST": mt, "ST_low": mt - half_st, "ST_high": mt + half_st})
 
 
 def _power_of_two(n: int) -> bool:
@@ -446,8 +565,13 @@ def _power_of_two(n: int) -> bool:
 def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataFrame:
     """Sobol indices of every :data:`SENSITIVITY_OUTPUTS` from the sensitivity rows of a run,
     at every base sample size of :func:`sensitivity_sizes` (column ``N``): the first N (D + 2)
-    rows of the Saltelli design are its design at N (SALib's rows go base point by base point).
-    The half-widths of the intervals are ``S1_half_width`` and ``ST_half_width``."""
+    rows of the design are its design at N (:func:`sensitivity_sample`).
+
+    With one replicate the indices and intervals are SALib's, the intervals its bootstrap
+    (:func:`sobol_indices`); with more, the replicates' mean and Student-t interval
+    (:func:`replicate_indices`), column ``interval`` saying which. The half-widths of the
+    intervals are ``S1_half_width`` and ``ST_half_width``; SALib's bootstrap half-widths of the
+    pooled rows are ``S1_bootstrap_half_width`` and ``ST_bootstrap_half_width`` in both cases."""
     from .columns import STATUS_COLUMN, STATUS_OK
 
     inputs = load_inputs(config["inputs"])
@@ -457,16 +581,26 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
         raise InputError("uncertainty sensitivity", f"{int((rows[STATUS_COLUMN] != STATUS_OK).sum())} failed rows",
                          "a run whose every sensitivity collision succeeded (Sobol indices need all)")
     sens = config["sensitivity"]
+    replicates = int(sens.get("replicates", 1))
     step = problem["num_vars"] + 2
     tables = []
     for n in sensitivity_sizes(sens):
+        part = rows.iloc[:n * step]
         for k, output in enumerate(SENSITIVITY_OUTPUTS):
-            t = sobol_indices(problem, rows[output].to_numpy()[:n * step], int(config["seed"]) + 10 + k,
-                              sens["bootstrap"], sens["confidence_level"])
+            y = part[output].to_numpy()
+            pooled = sobol_indices(problem, y, int(config["seed"]) + 10 + k, sens["bootstrap"], sens["confidence_level"])
+            if replicates > 1:
+                t = replicate_indices(problem, y, part["replicate"].to_numpy(), sens["confidence_level"])
+            else:
+                t = pooled.copy()
             t.insert(0, "N", n)
             t.insert(0, "output", output)
+            t.insert(2, "replicates", replicates)
+            t["interval"] = "replicate-t" if replicates > 1 else "bootstrap"
             t["S1_half_width"] = 0.5 * (t["S1_high"] - t["S1_low"])
             t["ST_half_width"] = 0.5 * (t["ST_high"] - t["ST_low"])
+            t["S1_bootstrap_half_width"] = 0.5 * (pooled["S1_high"] - pooled["S1_low"]).to_numpy()
+            t["ST_bootstrap_half_width"] = 0.5 * (pooled["ST_high"] - pooled["ST_low"]).to_numpy()
             tables.append(t)
     return pd.concat(tables, ignore_index=True)
 

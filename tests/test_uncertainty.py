@@ -144,6 +144,147 @@ def test_nested_designs_are_the_designs_of_smaller_n():
         uncertainty.sensitivity_sizes({"n_base": 256, "nested_n_base": [256]})
 
 
+def test_replicated_design_is_scrambled_sobol_designs_interleaved():
+    """One replicate is SALib's single design at the seed (earlier versions' design). With r,
+    replicate k's rows, in order, are SALib's design of N / r base points at seed + 1000 k, and
+    the first N' (D + 2) rows hold the first N' / r base points of every replicate (each one's
+    design at that size), so the nested sizes are replicated designs too."""
+    from SALib.sample import sobol
+
+    step = ISHIGAMI["num_vars"] + 2
+    x1, rep1 = uncertainty.sensitivity_sample(ISHIGAMI, 64, 1, 5)
+    np.testing.assert_array_equal(x1, sobol.sample(ISHIGAMI, 64, calc_second_order=False, seed=5))
+    assert (rep1 == 0).all()
+    x, rep = uncertainty.sensitivity_sample(ISHIGAMI, 256, 4, 5)
+    assert x.shape == (256 * step, 3) and np.bincount(rep).tolist() == [64 * step] * 4
+    for k in range(4):
+        own = sobol.sample(ISHIGAMI, 64, calc_second_order=False, seed=5 + 1000 * k)
+        np.testing.assert_array_equal(x[rep == k], own)
+        head = x[: 128 * step][rep[: 128 * step] == k]  # N' = 128: 32 base points of each
+        np.testing.assert_array_equal(head, sobol.sample(ISHIGAMI, 32, calc_second_order=False, seed=5 + 1000 * k))
+    # Independent scramblings: no two replicates share a row.
+    assert not np.isin(x[rep == 0][:, 0], x[rep == 1][:, 0]).any()
+
+
+def test_replicate_intervals_cover_the_ishigami_closed_form_at_their_level():
+    """Randomised QMC: over 40 independently seeded designs (N = 256 in 8 replicates), the 95 %
+    Student-t intervals of the six Ishigami indices hold the closed form in 0.95 +- 0.05 of
+    the 240 cases (a binomial 95 % range of 240 draws at 0.95 is 0.92-0.98), and at N = 1024 in
+    every case of the seed used below."""
+    s1, st = _ishigami_indices()
+    hits = []
+    for seed in range(40):
+        x, rep = uncertainty.sensitivity_sample(ISHIGAMI, 256, 8, 100 + seed)
+        t = uncertainty.replicate_indices(ISHIGAMI, _ishigami(x), rep)
+        hits += list((t["S1_low"] <= s1) & (s1 <= t["S1_high"])) + list((t["ST_low"] <= st) & (st <= t["ST_high"]))
+    assert 0.90 <= np.mean(hits) <= 1.0, np.mean(hits)
+    x, rep = uncertainty.sensitivity_sample(ISHIGAMI, 1024, 8, 7)
+    t = uncertainty.replicate_indices(ISHIGAMI, _ishigami(x), rep)
+    assert ((t["S1_low"] <= s1) & (s1 <= t["S1_high"]) & (t["ST_low"] <= st) & (st <= t["ST_high"])).all()
+
+
+def test_replicate_intervals_narrow_faster_than_the_bootstrap_on_a_sobol_design():
+    """The bootstrap resamples a Sobol' design's rows as if they were independent, so its
+    intervals shrink as 1/sqrt(N); the scrambled sequence's error shrinks faster on a smooth
+    function, and the replicates' spread sees it. On the Ishigami function, N = 1024 -> 8192
+    (8 replicates): the replicate half-width of ST falls more than 4-fold (1/sqrt(N) would be
+    2.8-fold), the error against the closed form with it, and at 8192 it is under half the
+    bootstrap's while the closed form stays inside."""
+    s1, st = _ishigami_indices()
+    widths, boot, errors = [], [], []
+    for n in (1024, 8192):
+        x, rep = uncertainty.sensitivity_sample(ISHIGAMI, n, 8, 7)
+        y = _ishigami(x)
+        t = uncertainty.replicate_indices(ISHIGAMI, y, rep)
+        b = uncertainty.sobol_indices(ISHIGAMI, y, seed=3, bootstrap=200)
+        widths.append(float(np.max(t["ST_high"] - t["ST_low"]) / 2))
+        boot.append(float(np.max(b["ST_high"] - b["ST_low"]) / 2))
+        errors.append(max(np.max(np.abs(t["S1"] - s1)), np.max(np.abs(t["ST"] - st))))
+    assert widths[0] / widths[1] > 4.0, widths
+    assert errors[0] > errors[1] and errors[1] < 0.01, errors
+    assert widths[1] < 0.5 * boot[1], (widths, boot)
+
+
+def test_small_sobol_designs_of_25_inputs_pair_a_and_b_columns():
+    """Why a replicate needs 256 base points or more for the study's 25 inputs (README, the
+    schema's ``replicates``): the design takes A and B from dimensions 1-25 and 26-50 of one
+    scrambled Sobol' sequence, and at 64 points some input's A and B columns are correlated far
+    beyond independent draws (2.5 / sqrt(64) = 0.31), at 256 points no more than such draws
+    (0.16). The median over 8 seeds of the largest correlation over the inputs."""
+    problem = {"num_vars": 25, "names": [f"x{i}" for i in range(25)], "bounds": [[0.0, 1.0]] * 25}
+    step = 27
+
+    def pairing(n: int) -> float:
+        worst = []
+        for seed in range(8):
+            x, _ = uncertainty.sensitivity_sample(problem, n, 1, seed)
+            blocks = x.reshape(n, step, 25)
+            a, b = blocks[:, 0], blocks[:, -1]
+            worst.append(max(abs(np.corrcoef(a[:, i], b[:, i])[0, 1]) for i in range(25)))
+        return float(np.median(worst))
+
+    assert pairing(64) > 0.5
+    assert pairing(256) < 2.5 / math.sqrt(256)
+
+
+def test_replicate_indices_need_two_replicates_and_finite_outputs():
+    x, rep = uncertainty.sensitivity_sample(ISHIGAMI, 16, 1, 7)
+    with pytest.raises(InputError) as info:
+        uncertainty.replicate_indices(ISHIGAMI, _ishigami(x), rep)
+    assert info.value.field == "uncertainty.sensitivity.replicates"
+    x, rep = uncertainty.sensitivity_sample(ISHIGAMI, 16, 2, 7)
+    y = _ishigami(x)
+    y[3] = np.nan
+    with pytest.raises(InputError, match="finite"):
+        uncertainty.replicate_indices(ISHIGAMI, y, rep)
+
+
+@pytest.mark.parametrize("sensitivity, field", [
+    ({"n_base": 1024, "replicates": 3, "nested_n_base": []}, "uncertainty.sensitivity.replicates"),  # 1024 / 3
+    ({"n_base": 96, "replicates": 4, "nested_n_base": []}, "uncertainty.sensitivity.replicates"),    # 24 each
+    ({"n_base": 1024, "replicates": 8, "nested_n_base": [8]}, "uncertainty.sensitivity.nested_n_base"),  # 1 each
+    ({"n_base": 1024, "replicates": 8, "nested_n_base": [100]}, "uncertainty.sensitivity.nested_n_base"),
+    ({"n_base": 1024, "replicates": 0, "nested_n_base": []}, "uncertainty.sensitivity.replicates"),
+])
+def test_replicated_sizes_are_named_in_full(sensitivity, field):
+    with pytest.raises(InputError) as info:
+        uncertainty.sensitivity_sizes(sensitivity)
+    assert info.value.field == field
+    assert uncertainty.sensitivity_sizes({"n_base": 1024, "replicates": 8, "nested_n_base": [512, 128, 256]}) == \
+        [128, 256, 512, 1024]
+    assert uncertainty.sensitivity_sizes({"n_base": 96, "replicates": 3, "nested_n_base": [48, 6]}) == [6, 48, 96]
+
+
+def test_sensitivity_table_of_a_replicated_design():
+    """The table of a replicated design: at every N the replicates' mean and Student-t interval
+    of each index from the first N (D + 2) rows, the pooled bootstrap half-widths beside them.
+    The outputs are a closed-form function of two inputs (no collision): an output that does
+    not depend on an input has its ST at 0 with a zero-width interval."""
+    config = {**SMALL, "sensitivity": {**SMALL["sensitivity"], "n_base": 16, "replicates": 4, "nested_n_base": [8]}}
+    frame = uncertainty.design(config)
+    inputs = uncertainty.load_inputs(config["inputs"])
+    sens = frame.loc[frame["kind"] == "sensitivity"]
+    assert sorted(set(sens["replicate"])) == [0, 1, 2, 3] and (frame.loc[frame["kind"] == "bands", "replicate"] == -1).all()
+    runs = frame.drop(columns=["scenario_json"]).assign(status="ok", error="")
+    a, b = inputs.names[0], inputs.names[1]
+    for output in uncertainty.SENSITIVITY_OUTPUTS:
+        runs[output] = runs[a] + 0.5 * runs[b] ** 2
+    table = uncertainty.sensitivity_table(runs, config)
+    assert sorted(set(table["N"])) == [8, 16] and set(table["interval"]) == {"replicate-t"}
+    assert (table["replicates"] == 4).all()
+    np.testing.assert_allclose(table["ST_half_width"], 0.5 * (table["ST_high"] - table["ST_low"]), rtol=1e-12)
+    assert (table["ST_bootstrap_half_width"] >= 0).all()
+    step = len(inputs.names) + 2
+    one = table.loc[(table["output"] == uncertainty.SENSITIVITY_OUTPUTS[0]) & (table["N"] == 8)].set_index("input")
+    rows = runs.loc[runs["kind"] == "sensitivity"].sort_values("sample").iloc[:8 * step]
+    expected = uncertainty.replicate_indices(uncertainty.salib_problem(inputs), rows[uncertainty.SENSITIVITY_OUTPUTS[0]].to_numpy(),
+                                             rows["replicate"].to_numpy()).set_index("input")
+    np.testing.assert_array_equal(one["ST"], expected["ST"])
+    unused = [name for name in inputs.names if name not in (a, b)]
+    assert (one.loc[unused, "ST"] == 0).all() and (one.loc[unused, "ST_half_width"] == 0).all()
+    assert (one.loc[[a, b], "ST"] > 0.05).all()
+
+
 @pytest.mark.parametrize("sensitivity, field", [
     ({"n_base": 512, "nested_n_base": [96]}, "uncertainty.sensitivity.nested_n_base"),  # not a power of 2
     ({"n_base": 500, "nested_n_base": []}, "uncertainty.sensitivity.n_base"),

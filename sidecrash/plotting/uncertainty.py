@@ -55,8 +55,9 @@ def plot_risk_bands(bands: pd.DataFrame, coefficients: pd.DataFrame | None, path
 
 def plot_sensitivity(table: pd.DataFrame, path: str | Path | None, dpi: int = 150) -> Path | Figure:
     """Figure: total Sobol indices at every base sample size N of the table (column ``N``;
-    one size when absent) and first-order indices at the largest, with their bootstrap
-    intervals, one panel per output."""
+    one size when absent) and first-order indices at the largest, with their intervals (the
+    table's ``interval``: the replicates' Student-t interval or SALib's bootstrap), one panel
+    per output."""
 
     if "N" not in table:
         table = table.assign(N=0)
@@ -89,8 +90,12 @@ def plot_sensitivity(table: pd.DataFrame, path: str | Path | None, dpi: int = 15
         fig.delaxes(ax)
     axes[0, 0].invert_yaxis()
     axes[0, ncols - 1].legend(fontsize=7, loc="lower right")
-    fig.suptitle("Sobol sensitivity indices at the example's impact conditions, by base sample size N "
-                 "(bars: 95 % bootstrap intervals)", fontsize=10)
+    methods = sorted(set(table["interval"])) if "interval" in table else ["bootstrap"]
+    what = {"replicate-t": "Student-t intervals of the scrambled replicates' mean",
+            "bootstrap": "bootstrap intervals"}
+    replicates = f", {int(table['replicates'].max())} replicates" if "replicates" in table and table["replicates"].max() > 1 else ""
+    fig.suptitle("Sobol sensitivity indices at the example's impact conditions, by base sample size N"
+                 f"{replicates} (bars: 95 % " + " / ".join(what.get(m, m) for m in methods) + ")", fontsize=10)
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 1.0 - 0.45 / fig.get_figheight()))  # room for the suptitle
     return fig if path is None else save_figure(fig, path, dpi)
 

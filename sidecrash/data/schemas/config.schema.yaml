@@ -561,20 +561,34 @@ properties:
         properties:
           n_base:
             description: >
-              Saltelli base sample N (a power of 2, at most 65536); the design has N (D + 2)
-              collisions for D inputs. At 1024 the total-index 95 % intervals of the default
-              study are +-0.05 or narrower for E_SI, W_DB, rib deflection and the torso and
-              pelvis risks, +-0.07 for HIC36 and the abdomen and joint risks, +-0.12 for the
-              head risk (README, Uncertainty and sensitivity).
+              Saltelli base sample N, replicates x a power of 2 of at least 2 (at most 65536);
+              the design has N (D + 2) collisions for D inputs. The README (Uncertainty and
+              sensitivity) gives the interval widths the default study reaches.
             type: integer
             minimum: 2
             maximum: 65536
             default: 1024
+          replicates:
+            description: >
+              Independently scrambled Sobol' designs the base sample is split into (N /
+              replicates base points each, seeds seed + 1000 k). With 2 or more the indices are
+              the replicates' mean with its Student-t interval (randomised quasi-Monte Carlo);
+              with 1 they are SALib's on the one design with its bootstrap interval, which
+              treats the rows as independent random draws. sensitivity.csv gives the bootstrap
+              half-widths in both cases. For 25 inputs a replicate needs 256 base points or
+              more (every nested size too): smaller Sobol' designs pair some input's A and B
+              columns at correlations of 0.7-0.9 and bias its indices (README;
+              tools/sobol_design_study.py).
+            type: integer
+            minimum: 1
+            maximum: 64
+            default: 1
           nested_n_base:
             description: >
               Smaller base sample sizes at which the indices are also given (column N of
               sensitivity.csv), from the first N (D + 2) collisions of the same design: the
-              Saltelli design at that N with the same seed (no extra collision). Powers of 2
+              first N / replicates base points of every replicate, its design at that size with
+              the same seed (no extra collision). Each replicates x a power of 2 of at least 2,
               below n_base; [] = n_base only.
             type: array
             maxItems: 16
@@ -592,7 +606,7 @@ properties:
             maximum: 100000
             default: 200
           confidence_level:
-            description: Level of the bootstrap intervals [-].
+            description: Level of the intervals (replicate and bootstrap) [-].
             type: number
             exclusiveMinimum: 0
             exclusiveMaximum: 1
