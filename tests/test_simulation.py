@@ -107,3 +107,21 @@ def test_hic36_and_its_window_are_those_of_the_head_signal(default_result):
     ref = injury.hic_reference(frame["t_s"].to_numpy(), frame["a_head_g"].to_numpy(), injury.HIC36_WINDOW_S)
     assert default_result.summary["HIC36"] == pytest.approx(ref.value, rel=1e-9, abs=0.0)
     assert (default_result.summary["HIC36_t1_s"], default_result.summary["HIC36_t2_s"]) == (ref.t1_s, ref.t2_s)
+
+
+def test_timeseries_is_built_on_first_access_and_once():
+    """The result keeps the per-step columns and builds its table when first asked (a batch of
+    summaries never builds one): the table is the columns side by side, the same object after."""
+    import pandas as pd
+
+    from sidecrash.energy import frame_of
+
+    result = sidecrash.simulate()
+    columns = result._timeseries
+    assert isinstance(columns, dict) and "t_s" in columns
+    frame = result.timeseries
+    assert frame is result.timeseries
+    pd.testing.assert_frame_equal(frame, frame_of(columns))
+    assert len(frame) == len(columns["t_s"]) and frame["t_s"].iloc[-1] == pytest.approx(result.summary["t_final_s"])
+    given = sidecrash.simulation.SimulationResult({}, frame, result.scenario)
+    assert given.timeseries is frame
