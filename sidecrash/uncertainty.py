@@ -16,8 +16,9 @@ acts on and a source or a stated reason. From it:
   points each (:func:`sensitivity_sample`), and the intervals are those of randomised
   quasi-Monte Carlo: the replicates' mean and its Student-t interval
   (:func:`replicate_indices`). SALib's bootstrap, which resamples the rows as if they were
-  independent random draws, is given beside it; on a Sobol' design it overstates the error
-  (tested on the Ishigami function);
+  independent random draws, is given beside it; on a Sobol' design of enough points it
+  overstates a smooth output's error (tested on the Ishigami function). A replicate needs
+  enough points of its own: for 25 inputs, 256 or more (README; ``tools/sobol_design_study.py``);
 * **risk bands**: a Latin hypercube of parameter draws (seeded), each simulated on a grid of
   impact conditions (striking and struck vehicle classes, masses and speeds, spanning the
   default study's E_SI) and fitted with eq. 27 on its own (:func:`draw_fits`: the collisions in
@@ -356,8 +357,9 @@ def design(config: Mapping[str, Any]) -> pd.DataFrame:
 
     Columns: ``kind`` (sensitivity or bands), ``sample`` (row of the sensitivity sample,
     :func:`sensitivity_sample`, or the draw of a bands row), ``replicate`` (the scrambled Sobol'
-    replicate of a sensitivity row, -1 for bands), ``draw`` and ``condition`` (bands), the input values (one column per input), the condition's scenario
-    keys (``condition.<key>``) and ``scenario_json``.
+    replicate of a sensitivity row, -1 for bands), ``draw`` and ``condition`` (bands), the
+    input values (one column per input), the condition's scenario keys (``condition.<key>``)
+    and ``scenario_json``.
     """
     from SALib.sample import latin
 
@@ -368,7 +370,7 @@ def design(config: Mapping[str, Any]) -> pd.DataFrame:
     sens, bands = config["sensitivity"], config["bands"]
     sensitivity_sizes(sens)  # n_base and replicates checked before the sample is drawn
     rows = []
-    x_sens, replicate = sensitivity_sample(problem, int(sens["n_base"]), int(sens["replicates"]), seed)
+    x_sens, replicate = sensitivity_sample(problem, int(sens["n_base"]), int(sens.get("replicates", 1)), seed)
     sens_condition = dict(sens["condition"])
     for k, (x, r) in enumerate(zip(x_sens, replicate)):
         rows.append(("sensitivity", k, int(r), -1, -1, x, sens_condition))
@@ -504,14 +506,16 @@ def replicate_indices(problem: Mapping[str, Any], y: np.ndarray, replicate: np.n
     scrambled Saltelli designs and its Student-t interval.
 
     Each replicate's S1 and ST are SALib's estimators on its rows (Saltelli et al. 2010, the
-    total index after Jansen 1999). The replicates are independent and each is an unbiased
-    sample of the scrambled sequence (Owen 1997, "Scrambled net variance for integrals of smooth
-    functions", Ann. Stat. 25(4), 1541-1562), so the error of their mean is estimated from
-    their spread: mean +- t_{(1 + level) / 2, r - 1} s / sqrt(r), with s the replicates'
-    standard deviation (L'Ecuyer and Lemieux 2002, "Recent advances in randomized quasi-Monte
-    Carlo methods", in Modeling Uncertainty, Springer, 419-474). A bootstrap over the rows
-    (:func:`sobol_indices`) treats them as independent random draws instead, which a Sobol'
-    design's are not.
+    total index after Jansen 1999). The replicates are independent randomisations of the
+    scrambled sequence, their estimates alike in distribution (Owen 1997, "Scrambled net
+    variance for integrals of smooth functions", Ann. Stat. 25(4), 1541-1562), so the error of
+    their mean is estimated from their spread: mean +- t_{(1 + level) / 2, r - 1} s / sqrt(r),
+    with s the replicates' standard deviation (L'Ecuyer and Lemieux 2002, "Recent advances in
+    randomized quasi-Monte Carlo methods", in Modeling Uncertainty, Springer, 419-474). A
+    bootstrap over the rows (:func:`sobol_indices`) treats them as independent random draws
+    instead, which a Sobol' design's are not. The interval does not see a bias the replicates
+    share: replicates of too few points for their dimension (for 25 inputs, fewer than 256)
+    can all be biased alike (README).
 
     Parameters
     ----------
