@@ -515,6 +515,8 @@ COLUMN_GROUPS: dict[str, dict[str, str]] = {
         "ST_low": "lower end of its interval", "ST_high": "upper end of its interval",
         "S1_bootstrap_half_width": "half-width of SALib's bootstrap interval of S1 over all N (D + 2) rows, as if independent draws",
         "ST_bootstrap_half_width": "half-width of SALib's bootstrap interval of ST over all N (D + 2) rows, as if independent draws",
+        "pairing_correlation": "largest |rank correlation| over the replicates between the input's A and B columns at this N",
+        "pairing_limit": "the limit above which that pairing biases the indices: 4 / sqrt(N / replicates)",
     },
     "sufficiency": {
         "region": "body region", "ais_level": "AIS level", "n": "scenarios fitted",

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import copy
 import json
+import logging
 import math
 import re
 from collections.abc import Iterator, Mapping, Sequence
@@ -64,7 +65,7 @@ __all__ = [
     "UNCERTAINTY_DIR", "DEFAULT_UNCERTAINTY", "SENSITIVITY_OUTPUTS", "BAND_COVERAGE", "UncertainInput",
     "InputSet", "load_inputs", "salib_problem", "central_values", "apply_sample", "band_conditions", "design", "design_size",
     "run_design_chunk", "sensitivity_sizes",
-    "sobol_indices", "sensitivity_sample", "replicate_seed", "replicate_indices", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
+    "sobol_indices", "sensitivity_sample", "replicate_seed", "replicate_indices", "pairing_correlation", "sensitivity_table", "fitted_targets", "draw_rows", "draw_fits", "risk_bands", "bands_at", "energy_bands", "mass_ratio", "sufficiency_test",
     "write_design", "read_design_chunk", "write_design_chunk", "gather_runs", "write_analysis", "write_sufficiency",
 ]
 
@@ -87,6 +88,15 @@ SENSITIVITY_OUTPUTS = (E_SI_kJ, W_DB_kJ, "HIC36", "rib_deflection_mm", "P_head_A
 #: the single design of earlier versions), clear of the bands' ``seed + 1`` and the bootstrap's
 #: ``seed + 10 + k``.
 REPLICATE_SEED_STEP = 1000
+
+#: An input's A and B columns count as paired when the rank correlation between them, in one
+#: replicate's n base points, exceeds this many standard errors of independent columns
+#: (1 / sqrt(n)) [-]: 4 is exceeded by independent columns with a probability of about 6e-5
+#: per input, and by the Sobol' designs of 25 inputs at 16-64 points (0.75-0.86 at 64, where the
+#: limit is 0.5; README).
+PAIRING_LIMIT_SIGMAS = 4.0
+
+log = logging.getLogger(__name__)
 
 #: A band is drawn at an E_SI only where at least this share of the draws have data around it [-].
 BAND_COVERAGE = 0.9
@@ -562,6 +572,47 @@ def replicate_indices(problem: Mapping[str, Any], y: np.ndarray, replicate: np.n
                          "ST": mt, "ST_low": mt - half_st, "ST_high": mt + half_st})
 
 
+def pairing_correlation(x: np.ndarray, replicate: np.ndarray, n_inputs: int) -> np.ndarray:
+    """How far a Saltelli design pairs each input's A and B columns: the largest over the
+    replicates of the absolute Spearman rank correlation between them [-].
+
+    The total and first-order estimators compare A with A whose column i comes from B, which
+    assumes A_i and B_i independent. Independent columns of n points correlate by about
+    1 / sqrt(n); a Sobol' design of too few points for its dimension pairs some far more
+    (:data:`PAIRING_LIMIT_SIGMAS`, :func:`sensitivity_table`).
+
+    Parameters
+    ----------
+    x : ndarray (rows, D)
+        The input values of the design's rows in SALib's order (blocks of D + 2 rows, A first
+        and B last).
+    replicate : ndarray (rows,)
+        Each row's replicate.
+    n_inputs : int
+        D.
+
+    Returns
+    -------
+    ndarray (D,)
+        The largest |rank correlation| of each input's A and B columns over the replicates
+        (NaN for a replicate of fewer than 3 base points).
+    """
+    step = int(n_inputs) + 2
+    x = np.asarray(x, dtype=float)
+    replicate = np.asarray(replicate)
+    worst = np.zeros(int(n_inputs))
+    for label in np.unique(replicate):
+        blocks = x[replicate == label].reshape(-1, step, int(n_inputs))
+        if blocks.shape[0] < 3:
+            return np.full(int(n_inputs), np.nan)
+        ranks = [np.argsort(np.argsort(blocks[:, j], axis=0, kind="stable"), axis=0, kind="stable").astype(float)
+                 for j in (0, step - 1)]
+        a, b = (r - r.mean(axis=0) for r in ranks)
+        corr = (a * b).sum(axis=0) / np.sqrt((a * a).sum(axis=0) * (b * b).sum(axis=0))
+        worst = np.maximum(worst, np.abs(corr))
+    return worst
+
+
 def _power_of_two(n: int) -> bool:
     return n > 0 and n & (n - 1) == 0
 
@@ -575,7 +626,10 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
     (:func:`sobol_indices`); with more, the replicates' mean and Student-t interval
     (:func:`replicate_indices`), column ``interval`` saying which. The half-widths of the
     intervals are ``S1_half_width`` and ``ST_half_width``; SALib's bootstrap half-widths of the
-    pooled rows are ``S1_bootstrap_half_width`` and ``ST_bootstrap_half_width`` in both cases."""
+    pooled rows are ``S1_bootstrap_half_width`` and ``ST_bootstrap_half_width`` in both cases.
+    ``pairing_correlation`` is :func:`pairing_correlation` of the rows at that N and
+    ``pairing_limit`` its limit, :data:`PAIRING_LIMIT_SIGMAS` / sqrt(N / replicates): an input
+    above it has biased indices at that N, which is logged as a warning."""
     from .columns import STATUS_COLUMN, STATUS_OK
 
     inputs = load_inputs(config["inputs"])
@@ -590,6 +644,14 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
     tables = []
     for n in sensitivity_sizes(sens):
         part = rows.iloc[:n * step]
+        pairing = pairing_correlation(part[list(inputs.names)].to_numpy(), part["replicate"].to_numpy()
+                                      if "replicate" in part else np.zeros(len(part)), len(inputs.names))
+        limit = PAIRING_LIMIT_SIGMAS / math.sqrt(n // replicates)
+        paired = [f"{name} ({c:.2f})" for name, c in zip(inputs.names, pairing) if c > limit]
+        if paired:
+            log.warning("Sobol design at N = %d (%d base points per replicate): the A and B columns of %s are "
+                        "rank-correlated beyond %.2f, so their indices at this N are biased (too few points for "
+                        "%d inputs)", n, n // replicates, ", ".join(paired), limit, len(inputs.names))
         for k, output in enumerate(SENSITIVITY_OUTPUTS):
             y = part[output].to_numpy()
             pooled = sobol_indices(problem, y, int(config["seed"]) + 10 + k, sens["bootstrap"], sens["confidence_level"])
@@ -605,6 +667,8 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
             t["ST_half_width"] = 0.5 * (t["ST_high"] - t["ST_low"])
             t["S1_bootstrap_half_width"] = 0.5 * (pooled["S1_high"] - pooled["S1_low"]).to_numpy()
             t["ST_bootstrap_half_width"] = 0.5 * (pooled["ST_high"] - pooled["ST_low"]).to_numpy()
+            t["pairing_correlation"] = pairing
+            t["pairing_limit"] = limit
             tables.append(t)
     return pd.concat(tables, ignore_index=True)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -205,26 +206,61 @@ def test_replicate_intervals_narrow_faster_than_the_bootstrap_on_a_sobol_design(
     assert widths[1] < 0.5 * boot[1], (widths, boot)
 
 
+def test_pairing_correlation_is_the_rank_correlation_of_the_a_and_b_columns():
+    """Closed forms: B = A gives 1, B reversed gives 1 (absolute), B a monotone transform of A
+    gives 1 (ranks); independent columns of 4096 points stay within the limit's 4 / sqrt(n)."""
+    rng = np.random.default_rng(3)
+    n, d = 50, 2
+    a = rng.random((n, d))
+    for b in (a, 1.0 - a, np.exp(5 * a)):
+        blocks = np.stack([a, a, a, b], axis=1).reshape(-1, d)  # A, AB_1, AB_2, B
+        np.testing.assert_allclose(uncertainty.pairing_correlation(blocks, np.zeros(len(blocks)), d), 1.0, rtol=1e-12)
+    a, b = rng.random((4096, d)), rng.random((4096, d))
+    blocks = np.stack([a, a, a, b], axis=1).reshape(-1, d)
+    assert (uncertainty.pairing_correlation(blocks, np.zeros(len(blocks)), d) < uncertainty.PAIRING_LIMIT_SIGMAS / 64).all()
+
+
 def test_small_sobol_designs_of_25_inputs_pair_a_and_b_columns():
     """Why a replicate needs 256 base points or more for the study's 25 inputs (README, the
     schema's ``replicates``): the design takes A and B from dimensions 1-25 and 26-50 of one
-    scrambled Sobol' sequence, and at 64 points some input's A and B columns are correlated far
-    beyond independent draws (2.5 / sqrt(64) = 0.31), at 256 points no more than such draws
-    (0.16). The median over 8 seeds of the largest correlation over the inputs."""
+    scrambled Sobol' sequence, and at 64 points some input's A and B columns are rank-correlated
+    beyond the pairing limit (4 / sqrt(64) = 0.5) in most seeds, at 256 points in none of the
+    eight seeds (limit 0.25)."""
     problem = {"num_vars": 25, "names": [f"x{i}" for i in range(25)], "bounds": [[0.0, 1.0]] * 25}
-    step = 27
 
-    def pairing(n: int) -> float:
-        worst = []
+    def paired(n: int) -> list[bool]:
+        out = []
         for seed in range(8):
-            x, _ = uncertainty.sensitivity_sample(problem, n, 1, seed)
-            blocks = x.reshape(n, step, 25)
-            a, b = blocks[:, 0], blocks[:, -1]
-            worst.append(max(abs(np.corrcoef(a[:, i], b[:, i])[0, 1]) for i in range(25)))
-        return float(np.median(worst))
+            x, rep = uncertainty.sensitivity_sample(problem, n, 1, seed)
+            c = uncertainty.pairing_correlation(x, rep, 25)
+            out.append(bool(np.max(c) > uncertainty.PAIRING_LIMIT_SIGMAS / math.sqrt(n)))
+        return out
 
-    assert pairing(64) > 0.5
-    assert pairing(256) < 2.5 / math.sqrt(256)
+    assert sum(paired(64)) >= 5
+    assert not any(paired(256))
+
+
+def test_a_paired_input_is_named_in_a_warning(caplog):
+    """The study's own design at N = 64 (one replicate, its seed): the inputs whose A and B
+    columns are paired beyond the limit are named in one warning, with the size, and no
+    warning comes where none is."""
+    import logging
+
+    config = {**SMALL, "sensitivity": {**SMALL["sensitivity"], "n_base": 64, "replicates": 1, "nested_n_base": []}}
+    frame = uncertainty.design(config)
+    inputs = uncertainty.load_inputs(config["inputs"])
+    runs = frame.drop(columns=["scenario_json"]).assign(status="ok", error="")
+    for output in uncertainty.SENSITIVITY_OUTPUTS:
+        runs[output] = runs[inputs.names[0]] + 0.5 * runs[inputs.names[1]] ** 2
+    with caplog.at_level(logging.WARNING, logger="sidecrash.uncertainty"):
+        table = uncertainty.sensitivity_table(runs, config)
+    first = table.loc[table["output"] == uncertainty.SENSITIVITY_OUTPUTS[0]]
+    flagged = first.loc[first["pairing_correlation"] > first["pairing_limit"], "input"].tolist()
+    assert flagged  # 64 points are too few for 25 inputs (the test above, and this seed)
+    warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
+    assert len(warnings) == 1 and "N = 64" in warnings[0]
+    named = re.findall(r"(\w+) \((\d\.\d\d)\)", warnings[0])
+    assert [name for name, _ in named] == flagged
 
 
 def test_replicate_indices_need_two_replicates_and_finite_outputs():
@@ -274,6 +310,10 @@ def test_sensitivity_table_of_a_replicated_design():
     assert (table["replicates"] == 4).all()
     np.testing.assert_allclose(table["ST_half_width"], 0.5 * (table["ST_high"] - table["ST_low"]), rtol=1e-12)
     assert (table["ST_bootstrap_half_width"] >= 0).all()
+    np.testing.assert_allclose(table["pairing_limit"], uncertainty.PAIRING_LIMIT_SIGMAS / np.sqrt(table["N"] / 4))
+    # Two base points per replicate at N = 8 give no rank correlation; four at N = 16 do.
+    assert table.loc[table["N"] == 8, "pairing_correlation"].isna().all()
+    assert table.loc[table["N"] == 16, "pairing_correlation"].between(0, 1).all()
     step = len(inputs.names) + 2
     one = table.loc[(table["output"] == uncertainty.SENSITIVITY_OUTPUTS[0]) & (table["N"] == 8)].set_index("input")
     rows = runs.loc[runs["kind"] == "sensitivity"].sort_values("sample").iloc[:8 * step]
