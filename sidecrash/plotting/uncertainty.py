@@ -93,7 +93,8 @@ def plot_sensitivity(table: pd.DataFrame, path: str | Path | None, dpi: int = 15
     methods = sorted(set(table["interval"])) if "interval" in table else ["bootstrap"]
     what = {"replicate-t": "Student-t intervals of the scrambled replicates' mean",
             "bootstrap": "bootstrap intervals"}
-    replicates = f", {int(table['replicates'].max())} replicates" if "replicates" in table and table["replicates"].max() > 1 else ""
+    r = int(table["replicates"].max()) if "replicates" in table else 1
+    replicates = f", {r} replicates" if r > 1 else ""
     fig.suptitle("Sobol sensitivity indices at the example's impact conditions, by base sample size N"
                  f"{replicates} (bars: 95 % " + " / ".join(what.get(m, m) for m in methods) + ")", fontsize=10)
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 1.0 - 0.45 / fig.get_figheight()))  # room for the suptitle

@@ -82,3 +82,15 @@ def test_sensitivity_figure_shows_every_sample_size():
     assert labels == ["total ST, N = 128", "total ST, N = 256", "total ST, N = 512", "first order S1, N = 512"]
     assert len(fig.axes) == 2
     uncertainty.plt.close(fig)
+
+
+def test_the_sensitivity_title_names_the_kind_of_interval():
+    """A table of replicated designs is drawn with the replicates' Student-t intervals named
+    (and their number), a single design's with the bootstrap's."""
+    one = uncertainty.plot_sensitivity(_sensitivity().assign(replicates=1, interval="bootstrap"), None)
+    assert "bootstrap intervals" in one._suptitle.get_text() and "replicates" not in one._suptitle.get_text()
+    many = uncertainty.plot_sensitivity(_sensitivity().assign(replicates=8, interval="replicate-t"), None)
+    text = many._suptitle.get_text()
+    assert "8 replicates" in text and "Student-t intervals" in text and "bootstrap" not in text
+    uncertainty.plt.close(one)
+    uncertainty.plt.close(many)
