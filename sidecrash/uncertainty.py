@@ -92,7 +92,7 @@ REPLICATE_SEED_STEP = 1000
 #: An input's A and B columns count as paired when the rank correlation between them, in one
 #: replicate's n base points, exceeds this many standard errors of independent columns
 #: (1 / sqrt(n)) [-]: 4 is exceeded by independent columns with a probability of about 6e-5
-#: per input, and by the Sobol' designs of 25 inputs at 16-64 points (0.75-0.86 at 64, where the
+#: per input, and by the Sobol' designs of 25 inputs at 32-64 points (0.75 at 64, where the
 #: limit is 0.5; README).
 PAIRING_LIMIT_SIGMAS = 4.0
 
@@ -544,25 +544,19 @@ def replicate_indices(problem: Mapping[str, Any], y: np.ndarray, replicate: np.n
         One row per input: ``input``, ``S1``, ``S1_low``, ``S1_high``, ``ST``, ``ST_low``,
         ``ST_high``.
     """
-    from SALib.analyze import sobol
     from scipy.stats import t as student_t
 
     y = np.asarray(y, dtype=float)
     replicate = np.asarray(replicate)
-    if not np.all(np.isfinite(y)):
-        raise InputError("sensitivity output", "non-finite values", "finite outputs for every sample")
     labels = np.unique(replicate)
     if labels.size < 2:
         raise InputError("uncertainty.sensitivity.replicates", int(labels.size),
                          "at least 2 replicates for an interval from their spread")
-    s1, st = [], []
-    for label in labels:
-        # The bootstrap's seed does not enter the point estimates, which alone are kept here.
-        r = sobol.analyze(dict(problem), y[replicate == label], calc_second_order=False, num_resamples=10,
-                          seed=1)
-        s1.append(np.asarray(r["S1"], dtype=float))
-        st.append(np.asarray(r["ST"], dtype=float))
-    s1, st = np.array(s1), np.array(st)
+    # Each replicate's point estimates (sobol_indices also refuses non-finite outputs); its
+    # bootstrap, whose size and seed do not enter the estimates, is not kept.
+    each = [sobol_indices(problem, y[replicate == label], seed=1, bootstrap=10) for label in labels]
+    s1 = np.array([t["S1"].to_numpy(dtype=float) for t in each])
+    st = np.array([t["ST"].to_numpy(dtype=float) for t in each])
     k = labels.size
     q = float(student_t.ppf(0.5 + float(confidence_level) / 2, k - 1))
     half_s1 = q * s1.std(axis=0, ddof=1) / math.sqrt(k)
@@ -597,19 +591,20 @@ def pairing_correlation(x: np.ndarray, replicate: np.ndarray, n_inputs: int) -> 
         The largest |rank correlation| of each input's A and B columns over the replicates
         (NaN for a replicate of fewer than 3 base points).
     """
-    step = int(n_inputs) + 2
+    from scipy.stats import rankdata
+
+    d = int(n_inputs)
     x = np.asarray(x, dtype=float)
     replicate = np.asarray(replicate)
-    worst = np.zeros(int(n_inputs))
-    for label in np.unique(replicate):
-        blocks = x[replicate == label].reshape(-1, step, int(n_inputs))
-        if blocks.shape[0] < 3:
-            return np.full(int(n_inputs), np.nan)
-        ranks = [np.argsort(np.argsort(blocks[:, j], axis=0, kind="stable"), axis=0, kind="stable").astype(float)
-                 for j in (0, step - 1)]
-        a, b = (r - r.mean(axis=0) for r in ranks)
-        corr = (a * b).sum(axis=0) / np.sqrt((a * a).sum(axis=0) * (b * b).sum(axis=0))
-        worst = np.maximum(worst, np.abs(corr))
+    labels = np.unique(replicate)
+    blocks = [x[replicate == label].reshape(-1, d + 2, d) for label in labels]
+    if min(len(b) for b in blocks) < 3:
+        return np.full(d, np.nan)
+    worst = np.zeros(d)
+    for rows in blocks:
+        a, b = (rankdata(rows[:, j], axis=0) for j in (0, -1))  # A and B, average ranks of ties
+        a, b = a - a.mean(axis=0), b - b.mean(axis=0)
+        worst = np.maximum(worst, np.abs((a * b).sum(axis=0) / np.sqrt((a * a).sum(axis=0) * (b * b).sum(axis=0))))
     return worst
 
 
