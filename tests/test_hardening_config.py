@@ -87,6 +87,8 @@ def _config(tmp_path: Path, overrides: dict) -> dict:
     ({"validation": {"params": "sedan.yaml\n"}}, "validation.params"),
     ({"study": {"offset_m": [float("inf")]}}, "study.offset_m"),
     ({"uncertainty": {"sensitivity": {"nested_n_base": [1000]}}}, "uncertainty.sensitivity.nested_n_base"),
+    ({"uncertainty": {"sensitivity": {"replicates": 3}}}, "uncertainty.sensitivity.replicates"),  # 8 / 3
+    ({"uncertainty": {"sensitivity": {"replicates": 2.5}}}, "uncertainty.sensitivity.replicates"),
     # each key in range, the derived sizes not:
     ({"study": {"chunk_size": 1, "striking_mass_kg": {"min": 1000.0, "max": 3500.0, "step": 1.0}}},
      "study.chunk_size"),  # 30 012 jobs
@@ -97,7 +99,7 @@ def _config(tmp_path: Path, overrides: dict) -> dict:
     ({"study": {"chunk_size": 20000, "striking_mass_kg": {"min": 1000.0, "max": 3500.0, "step": 1.0}},
       "cluster": {"scenario_cpu_s": 100.0}}, "study.chunk_size"),  # 46 days of wall time per job
 ], ids=["cpu-nan", "cpu-1e308", "n_base-1e9", "chunk-1e23", "name-256", "name-newline", "path-newline",
-        "offset-inf", "nested-above-n_base", "too-many-chunks", "too-many-uncertainty-chunks", "too-large-design", "chunk-memory",
+        "offset-inf", "nested-above-n_base", "replicates-not-dividing", "replicates-fraction", "too-many-chunks", "too-many-uncertainty-chunks", "too-large-design", "chunk-memory",
         "chunk-runtime"])
 def test_check_config_refuses_resource_traps_by_name(tmp_path, overrides, field):
     with pytest.raises(InputError) as info:
