@@ -28,7 +28,7 @@ from typing import Any
 
 import pandas as pd
 
-from .scenario import Scenario, canonical_json, scenario_id
+from .scenario import Scenario, canonical_json, text_id
 from .simulation import simulate as simulate_one
 from .columns import ERROR_COLUMN, ID_COLUMN, SCENARIO_COLUMN, STATUS_COLUMN, STATUS_FAILED, STATUS_OK
 
@@ -93,7 +93,7 @@ def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any])
             raise TypeError(f"scenario {i}: a Scenario or a mapping, not {type(item).__name__}")
         data = scenario.to_dict()
         text = canonical_json(data)
-        ident = scenario_id(data)
+        ident = text_id(text)  # scenario_id(data), from the text already written
         inputs = scenario_inputs(scenario)
         result = simulate(scenario)
     except Exception as exc:  # noqa: BLE001 - any failure is recorded with the scenario

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import marshal
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -37,43 +38,63 @@ _VALIDATED: set[bytes] = set()
 #: refuses it anyway).
 FINGERPRINT_MAX_DEPTH = 16
 
-#: Types whose values a fingerprint spells out (anything else: no fingerprint, no cache).
-_PLAIN_TYPES = (str, int, float, bool, type(None))
+#: Types whose values a fingerprint spells out (anything else: no fingerprint, no cache); exact
+#: types, so that a subclass (numpy's float64, a bool-like) is not taken for its base.
+_PLAIN_TYPES = frozenset((str, int, float, bool, type(None)))
+
+#: The marshal format of the fingerprint: version 2 writes values without back-references, so
+#: the bytes depend on the values and their types only, not on which objects are shared.
+_MARSHAL_VERSION = 2
+
+
+class _Unfit(Exception):
+    """Data a fingerprint does not spell out (:func:`data_fingerprint` returns None)."""
+
+
+def _canonical(value: Any, depth: int) -> Any:
+    """The data as nested tuples that tell its types apart: a mapping is its tag (``"\\x00{"``,
+    with the type's name for a mapping other than dict) and its keys, sorted, each followed by
+    its value; a list or tuple its tag (``"\\x00["``, ``"\\x00("``) and its items; a plain value
+    itself (marshal tells str, int, float, bool and None apart). A container is always a tuple
+    with a tag first and a plain value never one, so two different data cannot give the same
+    tuples."""
+    if depth > FINGERPRINT_MAX_DEPTH:
+        raise _Unfit
+    kind = type(value)
+    if kind in _PLAIN_TYPES:
+        return value
+    if kind is list or kind is tuple:
+        return ("\x00[" if kind is list else "\x00(", *[_canonical(v, depth + 1) for v in value])
+    if isinstance(value, Mapping):
+        if not all(type(k) is str for k in value):
+            raise _Unfit
+        out = ["\x00{" if kind is dict else f"\x00{{{kind.__module__}.{kind.__qualname__}"]
+        for k in sorted(value):
+            out.append(k)
+            out.append(_canonical(value[k], depth + 1))
+        return tuple(out)
+    raise _Unfit
 
 
 def data_fingerprint(data: Any) -> bytes | None:
     """SHA-256 of the data's values with their types and the mappings' keys sorted, or None when
-    the data holds anything but mappings, lists, tuples and plain values or is nested deeper
-    than :data:`FINGERPRINT_MAX_DEPTH` (such data is not cached)."""
-    parts: list[str] = []
+    the data holds anything but mappings with text keys, lists, tuples and plain values (str,
+    int, float, bool, None; exact types) or is nested deeper than :data:`FINGERPRINT_MAX_DEPTH`
+    (such data is not cached).
 
-    def walk(value: Any, depth: int) -> bool:
-        if depth > FINGERPRINT_MAX_DEPTH:
-            return False
-        if isinstance(value, Mapping):
-            if not all(isinstance(k, str) for k in value):
-                return False
-            parts.append(f"{type(value).__name__}{{")
-            for k in sorted(value):
-                parts.append(repr(k))
-                if not walk(value[k], depth + 1):
-                    return False
-            parts.append("}")
-            return True
-        if isinstance(value, (list, tuple)):
-            parts.append(f"{type(value).__name__}[")
-            if not all(walk(v, depth + 1) for v in value):
-                return False
-            parts.append("]")
-            return True
-        if type(value) in _PLAIN_TYPES:
-            parts.append(f"{type(value).__name__}:{value!r}")
-            return True
-        return False
-
-    if not walk(data, 0):
+    The digest is of the marshal bytes of :func:`_canonical` (format
+    :data:`_MARSHAL_VERSION`): marshal writes each float's 8 bytes and each text's UTF-8, and
+    reading the bytes back gives the same values and types, so equal digests are equal data
+    (up to SHA-256's collisions). Different bytes for equal data (a NaN's payload) only cost a
+    second validation. About 4 times faster than spelling the values out as text (the first
+    implementation), which cost more than the validation it saved on the uncertainty study's
+    scenarios, each new.
+    """
+    try:
+        canonical = _canonical(data, 0)
+    except _Unfit:
         return None
-    return hashlib.sha256("\x1f".join(parts).encode("utf-8")).digest()
+    return hashlib.sha256(marshal.dumps(canonical, _MARSHAL_VERSION)).digest()
 
 _OPTIONAL_NUMBERS = {("striking", "mass_kg"), ("struck", "mass_kg"),
                      ("striking", "yaw_inertia_kg_m2"), ("struck", "yaw_inertia_kg_m2")}

@@ -9,7 +9,8 @@ from __future__ import annotations
 import functools
 import json
 import math
-from collections.abc import Mapping
+from collections import OrderedDict
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,8 +20,8 @@ import shapely
 
 from . import energy, injury, schema
 from . import tyre as tyre_model
-from .collision import (CAR_A, CAR_B, N_BODY, OMEGA, PSI, VX, VY, X, Y, CollisionModel, StateLayout, TyreSet,
-                        integrate_collision)
+from .collision import (CAR_A, CAR_B, N_BODY, OMEGA, PSI, VX, VY, X, Y, CollisionModel, CollisionRun, StateLayout,
+                        TyreSet, integrate_collision)
 from .units import KMH_TO_M_S
 from .contact import ContactModel
 from .errors import InputError
@@ -28,7 +29,7 @@ from .limits import check_model
 from .pillars import bent_for
 from .occupant import EDGE_BLEND_m, Dummy, OccupantInput, dummy_from_params, simulate_dummy, station_depth
 from .classes import collision_parameter_set
-from .scenario import Scenario
+from .scenario import Scenario, data_fingerprint
 from .vehicle import Vehicle, rotation, vehicle_from_params
 
 __all__ = ["SimulationResult", "simulate", "build_model", "dummy_of", "outline_polygons", "region_intrusion"]
@@ -57,24 +58,38 @@ class SimulationResult:
         The struck car's zones B1, B2, ... in the order of its columns.
     polygons : dict
         Outlines and zones of both cars in their own frames (:func:`outline_polygons`), what
-        the top view draws at the poses of the time histories; JSON-ready.
+        the top view draws at the poses of the time histories; JSON-ready. Built on first
+        access when :func:`simulate` made the result (0.4 ms a collision, which a batch keeping
+        only the summaries does not pay).
 
     Parameters
     ----------
-    summary, scenario, zone_names, polygons
+    summary, scenario, zone_names
         As the attributes.
+    polygons : dict, callable or None
+        The outlines, or a function of no arguments that returns them when first asked for.
     timeseries : pandas.DataFrame or mapping of str to ndarray
         The table, or its equally long columns in table order.
     """
 
     def __init__(self, summary: dict[str, float], timeseries: pd.DataFrame | Mapping[str, np.ndarray],
                  scenario: Scenario, zone_names: list[str] | None = None,
-                 polygons: dict[str, dict[str, list]] | None = None):
+                 polygons: dict[str, dict[str, list]] | Callable[[], dict[str, dict[str, list]]] | None = None):
         self.summary = summary
         self._timeseries = timeseries if isinstance(timeseries, pd.DataFrame) else dict(timeseries)
         self.scenario = scenario
         self.zone_names = list(zone_names) if zone_names is not None else []
-        self.polygons = polygons if polygons is not None else {}
+        self._polygons = polygons if polygons is not None else {}
+
+    @property
+    def polygons(self) -> dict[str, dict[str, list]]:
+        if callable(self._polygons):
+            self._polygons = self._polygons()
+        return self._polygons
+
+    @polygons.setter
+    def polygons(self, outlines: dict[str, dict[str, list]]) -> None:
+        self._polygons = outlines
 
     @property
     def timeseries(self) -> pd.DataFrame:
@@ -242,18 +257,8 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
     if overrides:
         scenario = scenario.replace(**overrides)
     setup = build_model(scenario)
-    solver = scenario["solver"]
-    compiled = solver["backend"] == "compiled"
-    history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
-    if compiled:
-        from . import kernel
-
-        run = kernel.integrate(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history.normal,
-                               t_limit_s=solver["t_limit_s"])
-    else:
-        run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
-                                  t_limit_s=solver["t_limit_s"])
-    books = energy.book(setup.model, run)
+    compiled = scenario["solver"]["backend"] == "compiled"
+    run, books = _collision(setup, compiled)
     columns = dict(books.columns)
     summary = dict(books.summary)
     if scenario["occupant"]["enabled"]:
@@ -264,7 +269,69 @@ def simulate(scenario: Scenario | Mapping[str, Any] | None = None, **overrides: 
         columns.update(occ_columns)
         summary.update(occ_summary)
     summary = {k: summary[k] for k in sorted(summary)}
-    return SimulationResult(summary, columns, scenario, setup.struck.zone_names, outline_polygons(setup.model))
+    return SimulationResult(summary, columns, scenario, setup.struck.zone_names,
+                            functools.partial(outline_polygons, setup.model))
+
+
+#: Collision runs kept per process (:func:`_collision`) [-]: the rows of one base point of a
+#: Saltelli design (D + 2 = 27 with the default inputs) follow each other, and a row that
+#: changes an occupant input finds its base row's run among them. A default run and its books
+#: take about 1.3 MB, so at most about 42 MB.
+COLLISION_CACHE_SIZE = 32
+
+#: The last collision runs and their books by :func:`collision_key`, newest last.
+_RUNS: OrderedDict[bytes, tuple[CollisionRun, energy.Books]] = OrderedDict()
+
+
+def collision_key(setup: _Setup) -> bytes | None:
+    """What a collision run depends on, as a fingerprint (:func:`sidecrash.scenario.data_fingerprint`):
+    the parameter set as resolved (class sets merged) without its ``dummy``, and every scenario
+    section but ``occupant``. None when the data has no fingerprint (the run is not kept).
+
+    The occupant does not act back on the cars (the dummy is driven by the struck car's motion
+    and the side's intrusion, one way, docs/model.md), so two scenarios with equal keys have
+    the same collision run, bit for bit.
+    """
+    params = {k: v for k, v in setup.params.items() if k != "dummy"}
+    sections = {k: v for k, v in setup.scenario.data.items() if k not in ("params", "occupant")}
+    return data_fingerprint({"params": params, "scenario": sections})
+
+
+def _freeze(*arrays: Any) -> None:
+    for a in arrays:
+        if isinstance(a, np.ndarray):
+            a.flags.writeable = False
+
+
+def _collision(setup: _Setup, compiled: bool) -> tuple[CollisionRun, energy.Books]:
+    """The collision run of a built model and its energy books, or those of an earlier run
+    with the same :func:`collision_key` (the last :data:`COLLISION_CACHE_SIZE` are kept; their
+    arrays are made read-only, so a caller cannot change a kept run). An uncertainty design's
+    rows that change only the occupant's inputs (13 of its 27 per base point by default) pay
+    for the dummy alone."""
+    key = collision_key(setup)
+    if key is not None and key in _RUNS:
+        _RUNS.move_to_end(key)
+        return _RUNS[key]
+    solver = setup.scenario["solver"]
+    history = setup.model.contact.new_history(setup.y0[StateLayout.index(CAR_B, PSI)])
+    if compiled:
+        from . import kernel
+
+        run = kernel.integrate(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history.normal,
+                               t_limit_s=solver["t_limit_s"])
+    else:
+        run = integrate_collision(setup.model, setup.y0, solver["time_step_s"], solver["t_max_s"], history,
+                                  t_limit_s=solver["t_limit_s"])
+    books = energy.book(setup.model, run)
+    if key is not None:
+        series = run.contact_series()
+        _freeze(run.t_s, run.y, run.dy, series.pairs, series.point_m, series.force_N, series.application_point_m,
+                series.normal, books.zone_depth_m, *books.columns.values())
+        _RUNS[key] = (run, books)
+        while len(_RUNS) > COLLISION_CACHE_SIZE:
+            _RUNS.popitem(last=False)
+    return run, books
 
 
 def outline_polygons(model: CollisionModel) -> dict[str, dict[str, list]]:

@@ -158,6 +158,28 @@ def test_the_fingerprint_tells_types_and_depth_apart():
     assert data_fingerprint(deep) is None and data_fingerprint({"a": object()}) is None
 
 
+def test_the_fingerprint_cannot_be_forged_by_the_data_and_takes_exact_types_only():
+    from collections import OrderedDict
+
+    import numpy as np
+
+    from sidecrash.scenario import data_fingerprint
+
+    # A container is a tuple with its tag first: data spelling a tag is still other data.
+    assert data_fingerprint({"a": {"b": 1}}) != data_fingerprint({"a": ["\x00{", "b", 1]})
+    assert data_fingerprint({"a": ["\x00[", 1]}) != data_fingerprint({"a": [[1]]})
+    assert data_fingerprint({"a": [1, [2]]}) != data_fingerprint({"a": [[1, 2]]}) != data_fingerprint({"a": [[1], 2]})
+    assert data_fingerprint({"a": "1"}) != data_fingerprint({"a": 1}) != data_fingerprint({"a": None})
+    assert data_fingerprint({"a": 0.1 + 0.2}) != data_fingerprint({"a": 0.3})  # every bit of a float
+    assert data_fingerprint(OrderedDict(a=1)) != data_fingerprint({"a": 1})
+    # Subclasses of the plain types are not taken for them (no fingerprint, no cache).
+    assert data_fingerprint({"a": np.float64(1.0)}) is None
+    assert data_fingerprint({1: "a"}) is None
+    # The same data built twice, with other objects, gives the same digest.
+    assert data_fingerprint(json.loads('{"b": [1.5, "x"], "a": {"c": null}}')) == data_fingerprint(
+        {"a": {"c": None}, "b": [1.5, "x"]})
+
+
 def test_bad_data_is_refused_every_time():
     for _ in range(2):
         with pytest.raises(InputError) as info:

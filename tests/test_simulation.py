@@ -125,3 +125,105 @@ def test_timeseries_is_built_on_first_access_and_once():
     assert len(frame) == len(columns["t_s"]) and frame["t_s"].iloc[-1] == pytest.approx(result.summary["t_final_s"])
     given = sidecrash.simulation.SimulationResult({}, frame, result.scenario)
     assert given.timeseries is frame
+
+
+# -- The collision run kept per process (simulation._collision) ---------------------------------
+
+def _with_rib_stiffness(factor: float, **overrides):
+    """The default scenario (impact offset 37.5 mm: data no other test builds) with the rib
+    module's stiffness scaled: an occupant input, which does not act on the cars."""
+    from sidecrash.params import load_parameter_set
+
+    params = copy.deepcopy(dict(load_parameter_set("sedan-2001")))
+    params["dummy"]["links"]["rib_module"]["k_N_per_m"] *= factor
+    return sidecrash.Scenario.default(params=params, impact__offset_m=0.0375, **overrides)
+
+
+def _same(a, b) -> bool:
+    """Equal summaries, NaN equal to NaN, and equal time-series tables, to the bit."""
+    same_summary = list(a.summary) == list(b.summary) and all(
+        (x == y) or (np.isnan(x) and np.isnan(y)) for x, y in zip(a.summary.values(), b.summary.values()))
+    return same_summary and a.timeseries.equals(b.timeseries)
+
+
+def _counting_kernel(monkeypatch) -> list[int]:
+    from sidecrash import kernel
+
+    calls, original = [], kernel.integrate
+
+    def counting(*args, **kwargs):
+        calls.append(1)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(kernel, "integrate", counting)
+    return calls
+
+
+def test_an_occupant_change_reuses_the_collision_run_bit_for_bit(monkeypatch):
+    from sidecrash import simulation
+
+    calls = _counting_kernel(monkeypatch)
+    simulation._RUNS.clear()
+    fresh = sidecrash.simulate(_with_rib_stiffness(1.25))
+    simulation._RUNS.clear()
+    base = sidecrash.simulate(_with_rib_stiffness(1.0))
+    reused = sidecrash.simulate(_with_rib_stiffness(1.25))
+    assert len(calls) == 2  # the stiffer ribs rode on the base row's collision
+    assert _same(reused, fresh)
+    # The dummy did run anew: stiffer ribs deflect less under the same car motion.
+    assert reused.summary["rib_deflection_mm"] < base.summary["rib_deflection_mm"]
+    assert reused.summary["E_SI_kJ"] == base.summary["E_SI_kJ"]
+
+
+def test_a_collision_input_or_the_solver_is_a_new_run(monkeypatch):
+    from sidecrash import simulation
+
+    calls = _counting_kernel(monkeypatch)
+    simulation._RUNS.clear()
+    sidecrash.simulate(_with_rib_stiffness(1.0))
+    sidecrash.simulate(_with_rib_stiffness(1.0, contact__friction=0.25))
+    sidecrash.simulate(_with_rib_stiffness(1.0, solver__time_step_s=0.00025))
+    sidecrash.simulate(_with_rib_stiffness(1.0, struck__mass_kg=1500.0))
+    assert len(calls) == 4
+    # The occupant's own section is not part of the collision: a far-side dummy rides along.
+    sidecrash.simulate(_with_rib_stiffness(1.0, occupant__position="far"))
+    assert len(calls) == 4
+
+
+def test_the_collision_key_leaves_out_only_the_dummy_and_the_occupant():
+    from sidecrash.simulation import collision_key
+
+    key = collision_key(build_model(_with_rib_stiffness(1.0)))
+    assert key == collision_key(build_model(_with_rib_stiffness(2.0, occupant__position="far")))
+    assert key != collision_key(build_model(_with_rib_stiffness(1.0, road__friction=0.8)))
+    params = copy.deepcopy(dict(_with_rib_stiffness(1.0).data["params"]))
+    params["vehicles"]["struck"]["zones"][3]["k3_N_per_m2"] *= 1.01
+    assert key != collision_key(build_model(sidecrash.Scenario.default(params=params, impact__offset_m=0.0375)))
+    cap = sidecrash.simulation.COLLISION_CACHE_SIZE
+    assert cap >= 27  # one Saltelli base point of the default inputs (D + 2 rows) fits
+
+
+def test_a_kept_run_cannot_be_changed_through_a_result():
+    from sidecrash import simulation
+
+    simulation._RUNS.clear()
+    result = sidecrash.simulate(_with_rib_stiffness(1.0))
+    run, books = next(iter(simulation._RUNS.values()))
+    for array in (run.y, run.t_s, books.zone_depth_m, *books.columns.values()):
+        assert not array.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        books.columns["t_s"][0] = 1.0
+    frame = result.timeseries  # the table is the result's own copy
+    assert frame.columns[0] == "t_s"
+    frame.iloc[0, 0] = 1.0
+    again = sidecrash.simulate(_with_rib_stiffness(1.0))
+    assert run.t_s[0] == 0.0 and again.timeseries.iloc[0, 0] == 0.0
+    result.timeseries.iloc[0, 0] = 0.0
+    assert _same(again, result)
+
+
+def test_outlines_are_built_when_first_read():
+    result = sidecrash.simulate(_with_rib_stiffness(1.0))
+    assert callable(result._polygons)
+    assert result.polygons == outline_polygons(build_model(result.scenario).model)
+    assert not callable(result._polygons)
