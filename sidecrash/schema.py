@@ -22,6 +22,7 @@ from __future__ import annotations
 import copy
 import functools
 import math
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -220,6 +221,206 @@ def _describe(schema: Any) -> str:
     return schema.get("description", "")
 
 
+class _Unsure(Exception):
+    """A schema the fast check (:func:`valid_fast`) does not follow (a keyword it does not know,
+    a reference outside the document): jsonschema decides."""
+
+
+#: Keywords that do not constrain an instance (annotations, definitions, the dialect).
+_ANNOTATIONS = frozenset(("$schema", "$comment", "$defs", "title", "description", "default", "examples",
+                          "x-allowed", "deprecated", "readOnly", "writeOnly"))
+
+#: The project's type checks (the ``number`` a finite one, never a boolean; as :func:`_validator_class`).
+_TYPES = {
+    "number": lambda v: _number(v),
+    "integer": lambda v: _is_integer(None, v),
+    "string": lambda v: isinstance(v, str),
+    "boolean": lambda v: isinstance(v, bool),
+    "array": lambda v: isinstance(v, list),
+    "object": lambda v: isinstance(v, dict),
+    "null": lambda v: v is None,
+}
+
+
+def _equal(one: Any, two: Any) -> bool:
+    """JSON equality as jsonschema's ``enum``, ``const`` and ``uniqueItems`` take it: 1 equals
+    1.0, a boolean equals only a boolean, lists and mappings item by item."""
+    if one is two:
+        return True
+    if isinstance(one, str) or isinstance(two, str):
+        return one == two
+    if isinstance(one, Sequence) and isinstance(two, Sequence):
+        return len(one) == len(two) and all(_equal(a, b) for a, b in zip(one, two))
+    if isinstance(one, Mapping) and isinstance(two, Mapping):
+        return one.keys() == two.keys() and all(_equal(one[k], two[k]) for k in one)
+    if isinstance(one, bool) or isinstance(two, bool):
+        return type(one) is type(two) and one == two
+    return one == two
+
+
+def _resolve(root: Mapping[str, Any], ref: str) -> Any:
+    """A reference within the document (``#/$defs/zone``), else :class:`_Unsure`."""
+    if not ref.startswith("#"):
+        raise _Unsure(ref)
+    node: Any = root
+    for part in ref[1:].split("/")[1:]:
+        part = part.replace("~1", "/").replace("~0", "~")
+        if isinstance(node, Mapping) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            raise _Unsure(ref)
+    return node
+
+
+def _number(v: Any) -> bool:
+    """The project's ``number``: finite, never a boolean."""
+    kind = type(v)
+    if kind is float:
+        return math.isfinite(v)
+    if kind is int:
+        return True
+    return _is_finite_number(None, v)
+
+
+def _size(bound: str):
+    """A check of len() against a lower (``min*``) or upper (``max*``) bound for one JSON type."""
+    lower = bound.startswith("min")
+    kind = {"Properties": dict, "Items": list, "Length": str}[bound[3:]]
+
+    def check(v, value, schema, root):
+        return not isinstance(v, kind) or (len(v) >= value if lower else len(v) <= value)
+    return check
+
+
+def _k_type(v, value, schema, root):
+    if type(value) is str:
+        return _TYPES[value](v)
+    return any(_TYPES[t](v) for t in value)
+
+
+def _k_properties(v, value, schema, root):
+    return not isinstance(v, dict) or all(_ok(v[k], sub, root) for k, sub in value.items() if k in v)
+
+
+def _k_additional(v, value, schema, root):
+    if not isinstance(v, dict):
+        return True
+    if "patternProperties" in schema:
+        raise _Unsure("patternProperties")
+    known = schema.get("properties", {})
+    if value is False:
+        return all(k in known for k in v)
+    return all(_ok(v[k], value, root) for k in v if k not in known)
+
+
+def _k_items(v, value, schema, root):
+    if not isinstance(v, list):
+        return True
+    prefix = len(schema.get("prefixItems", ()))
+    return all(_ok(item, value, root) for item in (v[prefix:] if prefix else v))
+
+
+def _k_contains(v, value, schema, root):
+    if not isinstance(v, list):
+        return True
+    if "minContains" in schema or "maxContains" in schema:
+        raise _Unsure("minContains")
+    return any(_ok(item, value, root) for item in v)
+
+
+def _k_if(v, value, schema, root):
+    branch = "then" if _ok(v, value, root) else "else"
+    return branch not in schema or _ok(v, schema[branch], root)
+
+
+def _bound(test):
+    def check(v, value, schema, root):
+        return not _number(v) or test(v, value)
+    return check
+
+
+#: One check per keyword: (instance, keyword value, schema, root) -> satisfied. A keyword
+#: applies to its own JSON type only and passes any other, as jsonschema has it.
+_KEYWORDS = {
+    "type": _k_type,
+    "$ref": lambda v, value, schema, root: _ok(v, _resolve(root, value), root),
+    "properties": _k_properties,
+    "additionalProperties": _k_additional,
+    "required": lambda v, value, schema, root: not isinstance(v, dict) or all(k in v for k in value),
+    "propertyNames": lambda v, value, schema, root: not isinstance(v, dict) or all(_ok(k, value, root) for k in v),
+    "dependentRequired": lambda v, value, schema, root: not isinstance(v, dict) or all(
+        each in v for k, deps in value.items() if k in v for each in deps),
+    "prefixItems": lambda v, value, schema, root: not isinstance(v, list) or all(
+        _ok(item, sub, root) for item, sub in zip(v, value)),
+    "items": _k_items,
+    "uniqueItems": lambda v, value, schema, root: not (value and isinstance(v, list)) or not any(
+        _equal(v[i], v[j]) for i in range(len(v)) for j in range(i + 1, len(v))),
+    "contains": _k_contains,
+    "minimum": _bound(lambda v, b: v >= b),
+    "maximum": _bound(lambda v, b: v <= b),
+    "exclusiveMinimum": _bound(lambda v, b: v > b),
+    "exclusiveMaximum": _bound(lambda v, b: v < b),
+    "pattern": lambda v, value, schema, root: not isinstance(v, str) or re.search(value, v) is not None,
+    "enum": lambda v, value, schema, root: any(_equal(v, each) for each in value),
+    "const": lambda v, value, schema, root: _equal(v, value),
+    "not": lambda v, value, schema, root: not _ok(v, value, root),
+    "if": _k_if,
+    "then": lambda v, value, schema, root: True,  # with its "if"
+    "else": lambda v, value, schema, root: True,
+    "allOf": lambda v, value, schema, root: all(_ok(v, sub, root) for sub in value),
+    "anyOf": lambda v, value, schema, root: any(_ok(v, sub, root) for sub in value),
+    "oneOf": lambda v, value, schema, root: sum(1 for sub in value if _ok(v, sub, root)) == 1,
+    **{k: _size(k) for k in ("minProperties", "maxProperties", "minItems", "maxItems", "minLength", "maxLength")},
+    **{k: (lambda v, value, schema, root: True) for k in _ANNOTATIONS},
+}
+
+
+def _ok(v: Any, schema: Any, root: Mapping[str, Any]) -> bool:
+    """Whether ``v`` satisfies ``schema`` (draft 2020-12, the project's types), keyword by
+    keyword as jsonschema applies them (:data:`_KEYWORDS`); :class:`_Unsure` for a keyword
+    without a check."""
+    if schema is True:
+        return True
+    if schema is False:
+        return False
+    if not isinstance(schema, Mapping):
+        raise _Unsure(schema)
+    for key, value in schema.items():
+        check = _KEYWORDS.get(key)
+        if check is None:
+            raise _Unsure(key)
+        if not check(v, value, schema, root):
+            return False
+    return True
+
+
+def fast_verdict(instance: Any, schema: Mapping[str, Any]) -> bool | None:
+    """Whether ``instance`` satisfies ``schema`` by a direct walk of the keywords the bundled
+    schemas use (JSON Schema 2020-12 with the project's types: a ``number`` is finite, never a
+    boolean; an ``array`` a list, an ``object`` a dict), or None where the walk meets a keyword,
+    a reference or a value it does not follow (an ``$id``, a reference outside the document,
+    ``patternProperties``, ``minContains``; any error on the way).
+
+    A shortcut before jsonschema, which stays the reference and writes every message
+    (:func:`violation` asks jsonschema whenever this is not True). A valid document is the
+    common case, and jsonschema's generic machinery costs about 9 us a node (1.8 ms for a
+    car of 191 nodes, 1.0 ms for the dummy; about 2 ms of each uncertainty-study collision),
+    the walk a fifth to an eighth of that. The two agree on every bundled document and on
+    mutated ones (``tests/test_schema_fast.py``).
+    """
+    try:
+        return _ok(instance, schema, schema)
+    except Exception:  # noqa: BLE001 - anything unforeseen: jsonschema decides
+        return None
+
+
+def valid_fast(instance: Any, schema: Mapping[str, Any]) -> bool:
+    """True when :func:`fast_verdict` finds ``instance`` valid (False: invalid or not followed)."""
+    return fast_verdict(instance, schema) is True
+
+
 def _first_error(validator: Any, instance: Any) -> Any:
     import jsonschema
 
@@ -244,6 +445,8 @@ def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violatio
     """
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
+    if valid_fast(instance, schema):
+        return None
     error = _first_error(_validator_class()(schema), instance)
     if error is None:
         return None

@@ -345,6 +345,27 @@ class _Template:
             parts.append(segment)
         return "".join(parts)
 
+    def texts(self, samples: np.ndarray) -> list[str]:
+        """:meth:`text` of every row of ``samples`` (one column per input), the same bytes: the
+        places' values computed for all rows at once (the same float64 products in the same
+        order) and each row's numbers put into the marked text by one ``%`` format (``%r`` is
+        the float's repr). Rows with a non-finite value, and a template without marks, go
+        through :meth:`text`."""
+        samples = np.asarray(samples, dtype=float)
+        if self._segments is None or not len(samples):
+            return [self.text(row) for row in samples]
+        columns = []
+        for inputs, base in self._holes:
+            column = np.full(len(samples), float(base))
+            for i in inputs:
+                column = column * samples[:, i] if self.modes[i] == "scale" else samples[:, i].copy()
+            columns.append(column)
+        values = np.column_stack(columns) if columns else np.empty((len(samples), 0))
+        finite = np.isfinite(values).all(axis=1)
+        form = "%r".join(segment.replace("%", "%%") for segment in self._segments)
+        return [form % tuple(row) if ok else self.text(sample)
+                for row, ok, sample in zip(values.tolist(), finite.tolist(), samples)]
+
     def dumped_text(self, values: Sequence[float]) -> str:
         """:meth:`text` by setting the values in the scenario and dumping it (the reference):
         every place back to its base, then each input applied in turn."""
@@ -390,19 +411,34 @@ def design(config: Mapping[str, Any]) -> pd.DataFrame:
         for c, cond in enumerate(conditions):
             rows.append(("bands", d, -1, d, c, x, cond))
     templates: dict[str, _Template] = {}
+    by_condition: dict[str, list[int]] = {}
     records = []
-    for kind, sample, rep, draw, cond_id, x, cond in rows:
+    for k, (kind, sample, rep, draw, cond_id, x, cond) in enumerate(rows):
         key = json.dumps(cond, sort_keys=True)
         if key not in templates:
             templates[key] = _Template(params, cond, inputs)
+        by_condition.setdefault(key, []).append(k)
         record = {"kind": kind, "sample": sample, "replicate": rep, "draw": draw, "condition": cond_id}
         record.update({name: float(v) for name, v in zip(inputs.names, x)})
         record.update({f"condition.{k}": v for k, v in cond.items()})
-        record["scenario_json"] = templates[key].text(x)
         records.append(record)
+    texts: list[str] = [""] * len(rows)
+    for key, members in by_condition.items():  # each condition's samples at once (_Template.texts)
+        for k, text in zip(members, templates[key].texts(np.array([rows[k][5] for k in members]))):
+            texts[k] = text
     frame = pd.DataFrame.from_records(records)
+    frame.insert(len(records[0]) if records else 0, "scenario_json", _text_column(texts))  # the first row's keys, then it
     frame.insert(0, "row", np.arange(len(frame)))
     return frame
+
+
+def _text_column(texts: list[str]) -> pd.Series:
+    """A column of long texts as pandas' string dtype, built by pyarrow in one pass (pandas'
+    own conversion of 60 000 scenario texts took about 3 s)."""
+    import pyarrow as pa
+
+    return pd.Series(pd.arrays.ArrowStringArray(pa.chunked_array([pa.array(texts, type=pa.large_string())])),
+                     dtype=pd.StringDtype("pyarrow", na_value=np.nan))
 
 
 #: Summary columns kept per design row (the Sobol outputs and the other fitted risks).

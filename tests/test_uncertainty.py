@@ -378,9 +378,17 @@ def test_template_text_is_the_dumped_scenario_byte_for_byte():
     central = np.array(uncertainty.central_values(inputs))
     for condition in conditions:
         template = uncertainty._Template(params, condition, inputs)
-        for values in [central, *(central * rng.uniform(0.5, 1.5, central.size) for _ in range(5))]:
+        samples = [central, *(central * rng.uniform(0.5, 1.5, central.size) for _ in range(5))]
+        for values in samples:
             assert template.text(values) == template.dumped_text(values)
         assert json.loads(template.text(central)) == json.loads(template.dumped_text(central))
+        # All rows at once (the design's path): the same bytes, a non-finite value included
+        # (JSON's NaN, by the one-row path), and a per cent sign in the data kept as it is.
+        odd = central.copy()
+        odd[0] = np.nan
+        rows = np.array([*samples, odd])
+        assert template.texts(rows) == [template.dumped_text(v) for v in rows]
+        assert "NaN" in template.texts(rows)[-1] and template.texts(rows[:0]) == []
     twice = uncertainty.InputSet(name="twice", params=inputs.params, inputs=(inputs.inputs[0], inputs.inputs[0]))
     template = uncertainty._Template(params, conditions[0], twice)
     assert template.text([1.5, 0.5]) == template.dumped_text([1.5, 0.5])
@@ -390,6 +398,11 @@ def test_template_text_is_the_dumped_scenario_byte_for_byte():
     template._segments, template._holes = template._marked_text()
     assert template._segments is None
     assert template.text(central) == template.dumped_text(central)
+    assert template.texts(np.array([central, central * 1.1])) == [template.dumped_text(central),
+                                                                   template.dumped_text(central * 1.1)]
+    template.data["params"]["description"] = "100 % of the set"
+    template._segments, template._holes = template._marked_text()
+    assert template.texts(np.array([central * 0.9])) == [template.dumped_text(central * 0.9)]
 
 
 def test_default_bands_reach_the_default_study_extremes():
