@@ -37,10 +37,12 @@ study: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml --rerun-incomplete
 	$(call report)
 
-# The uncertainty and sensitivity study (31 520 collisions; timings in the README) on the default
-# study's results, then the report with both.
-uncertainty: study
-	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml --rerun-incomplete uncertainty
+# The uncertainty and sensitivity study (60 192 collisions; timings in the README) with the default
+# study in one run (the study's jobs are up to date or run beside the uncertainty's), then the
+# report with both (one report: the study's own is this one's part).
+uncertainty: $(STAMP)
+	$(BIN)/sidecrash check-config config/config.yaml
+	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml --rerun-incomplete all uncertainty
 	$(call report,all uncertainty)
 
 # Tests in two tiers over pytest-xdist workers (TEST_WORKERS, default one per core). The tests

@@ -74,14 +74,15 @@ def scenario_inputs(scenario: Scenario) -> dict[str, float]:
     return out
 
 
-def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any]):
+def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any], identify: bool = True):
     """Check and simulate one scenario (in a worker).
 
     Returns
     -------
     tuple
         (scenario id, canonical JSON, inputs, summary, error, time series): id, JSON and inputs
-        None when the item is not a valid scenario, summary None and the error text when it fails.
+        None when the item is not a valid scenario (id and JSON None too without ``identify``),
+        summary None and the error text when it fails.
     """
     ident = text = inputs = None
     try:
@@ -91,9 +92,9 @@ def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any])
             scenario = Scenario.from_dict(item)
         else:
             raise TypeError(f"scenario {i}: a Scenario or a mapping, not {type(item).__name__}")
-        data = scenario.to_dict()
-        text = canonical_json(data)
-        ident = text_id(text)  # scenario_id(data), from the text already written
+        if identify:
+            text = canonical_json(scenario.to_dict())
+            ident = text_id(text)  # scenario_id(data), from the text already written
         inputs = scenario_inputs(scenario)
         result = simulate(scenario)
     except Exception as exc:  # noqa: BLE001 - any failure is recorded with the scenario
@@ -103,10 +104,11 @@ def _one(item: Any, i: int, keep_timeseries: bool, simulate: Callable[..., Any])
     return ident, text, inputs, summary, None, result.timeseries if keep_timeseries else None
 
 
-def _block(items: list[tuple[int, Any]], keep_timeseries: bool, simulate: Callable[..., Any], progress=None):
+def _block(items: list[tuple[int, Any]], keep_timeseries: bool, simulate: Callable[..., Any], progress=None,
+           identify: bool = True):
     out = []
     for i, item in items:
-        out.append(_one(item, i, keep_timeseries, simulate))
+        out.append(_one(item, i, keep_timeseries, simulate, identify))
         if progress is not None:
             progress.update()
     return out
@@ -114,7 +116,7 @@ def _block(items: list[tuple[int, Any]], keep_timeseries: bool, simulate: Callab
 
 def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: int | None = None,
                   keep_timeseries: bool = False, simulate: Callable[..., Any] = simulate_one,
-                  progress: bool | None = None):
+                  progress: bool | None = None, identify: bool = True):
     """Simulate many scenarios; one row of summary per scenario, in the input order.
 
     Parameters
@@ -132,6 +134,10 @@ def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: 
     progress : bool or None
         Report progress (:class:`sidecrash.progress.Progress`, ``simulate_many`` in its lines):
         None (default) for batches of at least :data:`PROGRESS_MIN_SCENARIOS` scenarios.
+    identify : bool
+        Write each row's ``scenario_id`` and ``scenario_json`` (default). False leaves them
+        empty (None) and saves the canonical JSON's dump, about 0.5 ms a collision: for a
+        caller that keeps its own record of the scenarios (the uncertainty design's rows).
 
     Returns
     -------
@@ -160,14 +166,15 @@ def simulate_many(scenarios: Iterable[Scenario | Mapping[str, Any]], processes: 
     processes = max(1, min(processes, len(items)))
     show = len(items) >= PROGRESS_MIN_SCENARIOS if progress is None else bool(progress)
     with (Progress("simulate_many", total=len(items), unit="scenarios") if show else contextlib.nullcontext()) as bar:
-        results = _run(items, processes, keep_timeseries, simulate, bar)
+        results = _run(items, processes, keep_timeseries, simulate, bar, identify)
     return _table(results, keep_timeseries)
 
 
-def _run(items, processes: int, keep_timeseries: bool, simulate: Callable[..., Any], bar) -> list[tuple]:
+def _run(items, processes: int, keep_timeseries: bool, simulate: Callable[..., Any], bar,
+         identify: bool = True) -> list[tuple]:
     """The results of :func:`_one` for every item, in order (in this process or a pool)."""
     if processes == 1:
-        results = _block(items, keep_timeseries, simulate, bar)
+        results = _block(items, keep_timeseries, simulate, bar, identify)
     else:
         n_blocks = min(len(items), processes * _BLOCKS_PER_PROCESS)
         size = math.ceil(len(items) / n_blocks)
@@ -176,7 +183,8 @@ def _run(items, processes: int, keep_timeseries: bool, simulate: Callable[..., A
         context = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
         results = []
         with ProcessPoolExecutor(max_workers=processes, mp_context=context) as pool:
-            for block in pool.map(_block, blocks, [keep_timeseries] * len(blocks), [simulate] * len(blocks)):
+            for block in pool.map(_block, blocks, [keep_timeseries] * len(blocks), [simulate] * len(blocks),
+                                  [None] * len(blocks), [identify] * len(blocks)):
                 results.extend(block)
                 if bar is not None:
                     bar.update(len(block))

@@ -459,7 +459,8 @@ def _simulate_rows(rows: pd.DataFrame) -> pd.DataFrame:
     from .batch import simulate_many
     from .columns import ERROR_COLUMN, STATUS_COLUMN
 
-    table = simulate_many([json.loads(text) for text in rows["scenario_json"]], processes=1)
+    # The design keeps each row's scenario text: the table need not write it again.
+    table = simulate_many([json.loads(text) for text in rows["scenario_json"]], processes=1, identify=False)
     out = rows.drop(columns=["scenario_json"]).reset_index(drop=True)
     out[STATUS_COLUMN] = table[STATUS_COLUMN].to_numpy()
     out[ERROR_COLUMN] = table[ERROR_COLUMN].to_numpy()
@@ -653,7 +654,25 @@ def _balanced(n: int, replicates: int) -> bool:
     return n % replicates == 0 and n // replicates >= 2 and _power_of_two(n // replicates)
 
 
-def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataFrame:
+def _pooled(job: tuple) -> pd.DataFrame:
+    """:func:`sobol_indices` of one (problem, outputs, seed, bootstrap, level) job (a pool's task)."""
+    return sobol_indices(*job)
+
+
+def _map(function, jobs: list, processes: int) -> list:
+    """``[function(job) for job in jobs]``, on ``processes`` forked processes when more than one
+    (the same results in the same order: every job carries its own seed)."""
+    if processes <= 1 or len(jobs) < 2:
+        return [function(job) for job in jobs]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
+    with ProcessPoolExecutor(max_workers=min(processes, len(jobs)), mp_context=context) as pool:
+        return list(pool.map(function, jobs, chunksize=max(1, len(jobs) // (4 * processes))))
+
+
+def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any], processes: int = 1) -> pd.DataFrame:
     """Sobol indices of every :data:`SENSITIVITY_OUTPUTS` from the sensitivity rows of a run,
     at every base sample size of :func:`sensitivity_sizes` (column ``N``): the first N (D + 2)
     rows of the design are its design at N (:func:`sensitivity_sample`).
@@ -665,7 +684,9 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
     pooled rows are ``S1_bootstrap_half_width`` and ``ST_bootstrap_half_width`` in both cases.
     ``pairing_correlation`` is :func:`pairing_correlation` of the rows at that N and
     ``pairing_limit`` its limit, :data:`PAIRING_LIMIT_SIGMAS` / sqrt(N / replicates): an input
-    above it has biased indices at that N, which is logged as a warning."""
+    above it has biased indices at that N, which is logged as a warning. SALib's analyses (one
+    per output and size, each with its bootstrap) run on ``processes`` processes; the table
+    does not depend on their number."""
     from .columns import STATUS_COLUMN, STATUS_OK
 
     inputs = load_inputs(config["inputs"])
@@ -677,8 +698,12 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
     sens = config["sensitivity"]
     replicates = int(sens.get("replicates", 1))
     step = problem["num_vars"] + 2
+    sizes = sensitivity_sizes(sens)
+    jobs = [(problem, rows.iloc[:n * step][output].to_numpy(), int(config["seed"]) + 10 + k, sens["bootstrap"],
+             sens["confidence_level"]) for n in sizes for k, output in enumerate(SENSITIVITY_OUTPUTS)]
+    analysed = iter(_map(_pooled, jobs, int(processes)))
     tables = []
-    for n in sensitivity_sizes(sens):
+    for n in sizes:
         part = rows.iloc[:n * step]
         pairing = pairing_correlation(part[list(inputs.names)].to_numpy(), part["replicate"].to_numpy()
                                       if "replicate" in part else np.zeros(len(part)), len(inputs.names))
@@ -690,7 +715,7 @@ def sensitivity_table(runs: pd.DataFrame, config: Mapping[str, Any]) -> pd.DataF
                         "%d inputs)", n, n // replicates, ", ".join(paired), limit, len(inputs.names))
         for k, output in enumerate(SENSITIVITY_OUTPUTS):
             y = part[output].to_numpy()
-            pooled = sobol_indices(problem, y, int(config["seed"]) + 10 + k, sens["bootstrap"], sens["confidence_level"])
+            pooled = next(analysed)  # sobol_indices of y with seed + 10 + k
             if replicates > 1:
                 t = replicate_indices(problem, y, part["replicate"].to_numpy(), sens["confidence_level"])
             else:
@@ -952,10 +977,12 @@ def gather_runs(design_path: str | Path, chunk_paths: Sequence[str | Path], outp
 
 
 def write_analysis(runs_path: str | Path, config: Mapping[str, Any], fit: Mapping[str, Any],
-                   sensitivity_path: str | Path, fits_path: str | Path, bands_path: str | Path) -> None:
-    """Write the Sobol table, the draws' fits and the risk bands (CSV, atomically)."""
+                   sensitivity_path: str | Path, fits_path: str | Path, bands_path: str | Path,
+                   processes: int = 1) -> None:
+    """Write the Sobol table (its analyses on ``processes`` processes), the draws' fits and the
+    risk bands (CSV, atomically)."""
     runs = pd.read_parquet(runs_path)
-    atomic_write_csv(sensitivity_path, sensitivity_table(runs, config))
+    atomic_write_csv(sensitivity_path, sensitivity_table(runs, config, processes))
     fits = draw_fits(runs, fit)
     atomic_write_csv(fits_path, fits)
     atomic_write_csv(bands_path, risk_bands(fits, span_kJ=(float(fit["E_SI_min_kJ"]), float(fit["E_SI_max_kJ"]))))

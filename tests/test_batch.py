@@ -37,6 +37,16 @@ def test_process_pool_gives_the_same_table(in_process):
     pd.testing.assert_frame_equal(pooled, in_process)
 
 
+@pytest.mark.parametrize("processes", [1, 2])
+def test_without_identities_the_rows_are_the_same_but_for_them(in_process, processes):
+    bare = sidecrash.simulate_many([*SCENARIOS, {"striking": {"speed_kmh": -5.0}}], processes=processes,
+                                   identify=False)
+    assert bare[ID_COLUMN].isna().all() and bare[SCENARIO_COLUMN].isna().all()
+    rest = [c for c in in_process.columns if c not in (ID_COLUMN, SCENARIO_COLUMN)]
+    pd.testing.assert_frame_equal(bare[rest].iloc[:3], in_process[rest])
+    assert bare[STATUS_COLUMN].iloc[3] == STATUS_FAILED and "striking.speed_kmh" in bare[ERROR_COLUMN].iloc[3]
+
+
 def test_failures_are_recorded_not_raised():
     items = [SCENARIOS[0], {"striking": {"speed_kmh": -5.0}}, "not a scenario", {"impact": {"offset_m": 9.0}}]
     table = sidecrash.simulate_many(items, processes=1)

@@ -309,6 +309,8 @@ def test_sensitivity_table_of_a_replicated_design():
     for output in uncertainty.SENSITIVITY_OUTPUTS:
         runs[output] = runs[a] + 0.5 * runs[b] ** 2
     table = uncertainty.sensitivity_table(runs, config)
+    # SALib's analyses on two processes: the same table to the bit (each carries its seed).
+    pd.testing.assert_frame_equal(uncertainty.sensitivity_table(runs, config, processes=2), table, check_exact=True)
     assert sorted(set(table["N"])) == [8, 16] and set(table["interval"]) == {"replicate-t"}
     assert (table["replicates"] == 4).all()
     np.testing.assert_allclose(table["ST_half_width"], 0.5 * (table["ST_high"] - table["ST_low"]), rtol=1e-12)

@@ -79,7 +79,7 @@ rule uncertainty_analyse:
         fit=config["fit"],
     log:
         result("logs/uncertainty/analyse.log"),
-    threads: 1
+    threads: 2  # SALib's analyses over two processes (the table does not depend on their number)
     resources:
         **UNCERTAINTY_TABLE_RESOURCES,
     conda:

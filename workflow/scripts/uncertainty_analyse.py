@@ -7,4 +7,5 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(lev
 logging.captureWarnings(True)
 
 uncertainty.write_analysis(snakemake.input.runs, snakemake.params.uncertainty, snakemake.params.fit,
-                           snakemake.output.sensitivity, snakemake.output.fits, snakemake.output.bands)
+                           snakemake.output.sensitivity, snakemake.output.fits, snakemake.output.bands,
+                           processes=snakemake.threads)
