@@ -96,9 +96,9 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
   inputs: sedan-2001             # distributions with sources: bundled name (sidecrash/data/uncertainty/) or YAML file
   seed: 20261216                 # seed of the Sobol and Latin-hypercube designs
   sensitivity:                   # Sobol indices at fixed impact conditions
-    n_base: 1024                 #   Saltelli base sample N (replicates x a power of 2): N (D + 2) = 27 648 collisions for 25 inputs
+    n_base: 2048                 #   Saltelli base sample N (replicates x a power of 2): N (D + 2) = 55 296 collisions for 25 inputs
     replicates: 1                #   one Sobol' design (intervals: SALib's bootstrap); >1 splits N into scrambled replicates (README)
-    nested_n_base: [128, 256, 512]  #   the indices also at these N, from the first N (D + 2) collisions (convergence)
+    nested_n_base: [128, 256, 512, 1024]  #   the indices also at these N, from the first N (D + 2) collisions (convergence)
     condition: {striking.speed_kmh: 48.0}  # impact conditions (scenario keys): the paper's example
     bootstrap: 200               #   bootstrap resamples of the index intervals
     confidence_level: 0.95       #   level of the intervals [-]
@@ -116,7 +116,8 @@ uncertainty:                     # input uncertainty and sensitivity: `snakemake
                                  #   about 1.5 kJ either side of the fit's lower end (30 kJ; a draw's fit takes the
                                  #   nearest point below it), and 64 so that 90 % reach the study's top (305 kJ)
     struck_mass_kg: [null]       #   struck-car masses [kg]; null = each struck class's own
-  chunk_size: 800                # collisions per job: 32 544 in 41 jobs
+  chunk_size: 1620               # collisions per job: 60 192 in 38 jobs; 60 x (D + 2), whole Saltelli base points,
+                                 #   so that a row changing an occupant input reuses its base row's collision (README)
 
 cluster:                         # estimates for cluster runs (profiles/slurm); results never depend on them
   scenario_cpu_s: 1.0            # CPU time of one collision at 300 RK4 steps [s] (measured 0.58 s idle, 0.95 s loaded)

@@ -567,7 +567,7 @@ properties:
             type: integer
             minimum: 2
             maximum: 65536
-            default: 1024
+            default: 2048
           replicates:
             description: >
               Independently scrambled Sobol' designs the base sample is split into (N /
@@ -593,7 +593,7 @@ properties:
             type: array
             maxItems: 16
             items: {type: integer, minimum: 2, maximum: 32768}
-            default: [128, 256, 512]
+            default: [128, 256, 512, 1024]
           condition:
             description: Impact conditions (dotted scenario keys) of the sensitivity collisions.
             type: object
@@ -670,11 +670,14 @@ properties:
       chunk_size:
         description: >
           Collisions per job of the uncertainty design (large: every job pays the start-up of
-          Python and the compiled kernel, and the series tables are cached within a job).
+          Python and the compiled kernel, and the series tables are cached within a job). A
+          multiple of D + 2 (27 for the default inputs) keeps each Saltelli base point in one
+          job, where a row that changes only an occupant input reuses its base row's
+          collision run.
         type: integer
         minimum: 1
         maximum: 100000
-        default: 800
+        default: 1620
   cluster:
     description: >
       Cost estimates behind the rules' requested wall time (runtime resource,
