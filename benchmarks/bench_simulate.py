@@ -5,7 +5,9 @@ In one run, on this machine and its current load:
 1. **Warm calls**: the default collision to 0.15 s with and without the dummy, compiled kernel
    and readable reference path side by side, median of ``--repeat`` CPU times (CPU time of this
    process: less sensitive than wall time to the other load on a shared machine) and their
-   ratio.
+   ratio; the kept collision runs are dropped before each call
+   (:func:`sidecrash.simulation.forget_collision_runs`), so each integrates. Beside them the
+   same scenario on its kept run (the dummy, its criteria and the model's set-up alone).
 2. **First calls**: one default collision in a fresh Python process, with the kernel's on-disk
    cache (as a study's chunk job meets it), without it (an empty cache folder: compilation), and
    on the reference path; the import of sidecrash and the first call are timed separately.
@@ -78,13 +80,24 @@ def warm(repeat: int) -> None:
     print(f"## Warm calls, median of {repeat} CPU times ({load()})")
     for backend in ("compiled", "reference"):
         sidecrash.simulate(solver__backend=backend)  # imports, tables, kernel loaded
-    cases = {(case, backend): (lambda b=backend, o=overrides: sidecrash.simulate(solver__backend=b, **o))
+    from sidecrash.simulation import forget_collision_runs
+
+    def fresh(backend: str, overrides: dict):
+        forget_collision_runs()  # a repeated scenario would reuse its kept run: integrate anew
+        return sidecrash.simulate(solver__backend=backend, **overrides)
+
+    cases = {(case, backend): (lambda b=backend, o=overrides: fresh(b, o))
              for case, overrides in (("collision + dummy", {}), ("collision only", {"occupant__enabled": False}))
              for backend in ("compiled", "reference")}
+    # The same scenario again, its collision run kept (an uncertainty row that changes only an
+    # occupant input pays this): the dummy, the criteria and the set-up.
+    cases[("dummy on a kept run", "compiled")] = lambda: sidecrash.simulate()
     # Round robin: every case sees the same mix of the machine's other load.
     times = {key: [] for key in cases}
     for _ in range(repeat):
         for key, fn in cases.items():
+            if key[0] == "dummy on a kept run":
+                sidecrash.simulate()  # untimed: the run the timed call finds kept
             times[key] += cpu_times(fn, 1)
     rows = []
     for case in ("collision + dummy", "collision only"):
@@ -94,6 +107,8 @@ def warm(repeat: int) -> None:
     print("|---|---|---|---|")
     for case, c, r, ratio in rows:
         print(f"| {case} | {1e3 * c:.1f} ms | {1e3 * r:.0f} ms | {ratio:.0f}x |")
+    kept = statistics.median(times[("dummy on a kept run", "compiled")])
+    print(f"| dummy on a kept collision run | {1e3 * kept:.1f} ms | - | - |")
     print(f"({load()})\n")
 
 

@@ -32,7 +32,8 @@ from .classes import collision_parameter_set
 from .scenario import Scenario, data_fingerprint
 from .vehicle import Vehicle, rotation, vehicle_from_params
 
-__all__ = ["SimulationResult", "simulate", "build_model", "dummy_of", "outline_polygons", "region_intrusion"]
+__all__ = ["SimulationResult", "simulate", "build_model", "collision_key", "dummy_of", "forget_collision_runs",
+           "outline_polygons", "region_intrusion"]
 
 #: Schema of the two cars a collision takes (``$defs/collision_cars`` of the parameter-set schema).
 COLLISION_CARS_SCHEMA = schema.subschema("params", "collision_cars")
@@ -281,6 +282,12 @@ COLLISION_CACHE_SIZE = 32
 
 #: The last collision runs and their books by :func:`collision_key`, newest last.
 _RUNS: OrderedDict[bytes, tuple[CollisionRun, energy.Books]] = OrderedDict()
+
+
+def forget_collision_runs() -> None:
+    """Drop the kept collision runs (:func:`_collision`): the next call of any scenario
+    integrates anew (a benchmark of the integration calls this before each timed call)."""
+    _RUNS.clear()
 
 
 def collision_key(setup: _Setup) -> bytes | None:

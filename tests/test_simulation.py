@@ -163,9 +163,9 @@ def test_an_occupant_change_reuses_the_collision_run_bit_for_bit(monkeypatch):
     from sidecrash import simulation
 
     calls = _counting_kernel(monkeypatch)
-    simulation._RUNS.clear()
+    simulation.forget_collision_runs()
     fresh = sidecrash.simulate(_with_rib_stiffness(1.25))
-    simulation._RUNS.clear()
+    simulation.forget_collision_runs()
     base = sidecrash.simulate(_with_rib_stiffness(1.0))
     reused = sidecrash.simulate(_with_rib_stiffness(1.25))
     assert len(calls) == 2  # the stiffer ribs rode on the base row's collision
@@ -179,7 +179,7 @@ def test_a_collision_input_or_the_solver_is_a_new_run(monkeypatch):
     from sidecrash import simulation
 
     calls = _counting_kernel(monkeypatch)
-    simulation._RUNS.clear()
+    simulation.forget_collision_runs()
     sidecrash.simulate(_with_rib_stiffness(1.0))
     sidecrash.simulate(_with_rib_stiffness(1.0, contact__friction=0.25))
     sidecrash.simulate(_with_rib_stiffness(1.0, solver__time_step_s=0.00025))
@@ -188,6 +188,11 @@ def test_a_collision_input_or_the_solver_is_a_new_run(monkeypatch):
     # The occupant's own section is not part of the collision: a far-side dummy rides along.
     sidecrash.simulate(_with_rib_stiffness(1.0, occupant__position="far"))
     assert len(calls) == 4
+    # Dropped runs are integrated anew.
+    simulation.forget_collision_runs()
+    assert not simulation._RUNS
+    sidecrash.simulate(_with_rib_stiffness(1.0))
+    assert len(calls) == 5
 
 
 def test_the_collision_key_leaves_out_only_the_dummy_and_the_occupant():
@@ -206,7 +211,7 @@ def test_the_collision_key_leaves_out_only_the_dummy_and_the_occupant():
 def test_a_kept_run_cannot_be_changed_through_a_result():
     from sidecrash import simulation
 
-    simulation._RUNS.clear()
+    simulation.forget_collision_runs()
     result = sidecrash.simulate(_with_rib_stiffness(1.0))
     run, books = next(iter(simulation._RUNS.values()))
     for array in (run.y, run.t_s, books.zone_depth_m, *books.columns.values()):
