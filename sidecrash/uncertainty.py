@@ -38,6 +38,7 @@ little beside the collisions.
 """
 from __future__ import annotations
 
+import contextlib
 import copy
 import json
 import logging
@@ -454,18 +455,34 @@ def run_design_chunk(frame: pd.DataFrame, chunk: int, chunk_size: int) -> pd.Dat
     return _simulate_rows(rows)
 
 
+#: Design rows parsed and simulated at a time in a chunk job [-]: a parsed scenario with its
+#: parameter set inline holds about 0.15 MB, so a chunk's 1620 at once took 0.25 GB.
+PARSE_BATCH_ROWS = 100
+
+
 def _simulate_rows(rows: pd.DataFrame) -> pd.DataFrame:
-    """The design rows simulated (:func:`run_design_chunk`)."""
+    """The design rows simulated (:func:`run_design_chunk`), :data:`PARSE_BATCH_ROWS` at a time."""
     from .batch import simulate_many
     from .columns import ERROR_COLUMN, STATUS_COLUMN
+    from .batch import PROGRESS_MIN_SCENARIOS
+    from .progress import Progress
 
-    # The design keeps each row's scenario text: the table need not write it again.
-    table = simulate_many([json.loads(text) for text in rows["scenario_json"]], processes=1, identify=False)
+    texts = rows["scenario_json"].tolist()
+    tables = []
+    show = len(texts) >= PROGRESS_MIN_SCENARIOS
+    with Progress("uncertainty chunk", total=len(texts), unit="collisions") if show else contextlib.nullcontext() as bar:
+        for start in range(0, len(texts), PARSE_BATCH_ROWS):
+            batch = [json.loads(text) for text in texts[start:start + PARSE_BATCH_ROWS]]
+            # The design keeps each row's scenario text: the table need not write it again.
+            tables.append(simulate_many(batch, processes=1, identify=False, progress=False))
+            if bar is not None:
+                bar.update(len(batch))
+    table = pd.concat(tables, ignore_index=True)
     out = rows.drop(columns=["scenario_json"]).reset_index(drop=True)
     out[STATUS_COLUMN] = table[STATUS_COLUMN].to_numpy()
     out[ERROR_COLUMN] = table[ERROR_COLUMN].to_numpy()
     for column in RUN_COLUMNS:
-        out[column] = table[column].to_numpy(dtype=float)
+        out[column] = table[column].to_numpy(dtype=float) if column in table else np.nan
     return out
 
 

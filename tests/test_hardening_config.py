@@ -163,3 +163,13 @@ def test_crash_test_files_are_read_up_to_a_cap(tmp_path):
     (tmp_path / "Channel" / "T1.chn").write_text("Number of channels :1\n", encoding="utf-8")
     with pytest.raises(InputError, match=f"at most {MAX_TEST_FILE_BYTES} bytes"):
         isomme.read_mme(big)
+
+
+def test_the_largest_table_job_of_the_default_config_is_the_uncertainty_design():
+    # The design holds every row's scenario text (the parameter set inline, about 20 kB):
+    # measured 3.46 GB at its peak for the default's 60 192 rows, so its request must be above.
+    config = studyconfig.load_study_config([ROOT / "config" / "config.yaml"])
+    found = budget.check_budget(config)
+    assert found.uncertainty_rows == 2048 * (25 + 2) + 48 * 102
+    expected = budget.TABLE_BASE_MB + budget.DESIGN_ROW_KB * found.uncertainty_rows / 1024
+    assert found.table_memory_mb == pytest.approx(expected) and found.table_memory_mb > 3460
