@@ -54,7 +54,7 @@ import pandas as pd
 
 from .columns import E_SI_kJ, W_DB_kJ
 from .analysis import riskfit
-from .atomic import atomic_write_csv, atomic_write_parquet
+from .atomic import atomic_write, atomic_write_csv, atomic_write_parquet
 from .errors import InputError
 from .params import load_parameter_set
 from .scenario import Scenario
@@ -393,44 +393,66 @@ def design(config: Mapping[str, Any]) -> pd.DataFrame:
     input values (one column per input), the condition's scenario keys (``condition.<key>``)
     and ``scenario_json``.
     """
-    from SALib.sample import latin
-
-    inputs = load_inputs(config["inputs"])
-    problem = salib_problem(inputs)
-    params = load_parameter_set(inputs.params)
-    seed = int(config["seed"])
-    sens, bands = config["sensitivity"], config["bands"]
-    sensitivity_sizes(sens)  # n_base and replicates checked before the sample is drawn
-    rows = []
-    x_sens, replicate = sensitivity_sample(problem, int(sens["n_base"]), int(sens.get("replicates", 1)), seed)
-    sens_condition = dict(sens["condition"])
-    for k, (x, r) in enumerate(zip(x_sens, replicate)):
-        rows.append(("sensitivity", k, int(r), -1, -1, x, sens_condition))
-    x_bands = latin.sample(problem, int(bands["n_draws"]), seed=seed + 1)
-    conditions = band_conditions(bands)
-    for d, x in enumerate(x_bands):
-        for c, cond in enumerate(conditions):
-            rows.append(("bands", d, -1, d, c, x, cond))
-    templates: dict[str, _Template] = {}
-    by_condition: dict[str, list[int]] = {}
-    records = []
-    for k, (kind, sample, rep, draw, cond_id, x, cond) in enumerate(rows):
-        key = json.dumps(cond, sort_keys=True)
-        if key not in templates:
-            templates[key] = _Template(params, cond, inputs)
-        by_condition.setdefault(key, []).append(k)
-        record = {"kind": kind, "sample": sample, "replicate": rep, "draw": draw, "condition": cond_id}
-        record.update({name: float(v) for name, v in zip(inputs.names, x)})
-        record.update({f"condition.{k}": v for k, v in cond.items()})
-        records.append(record)
-    texts: list[str] = [""] * len(rows)
-    for key, members in by_condition.items():  # each condition's samples at once (_Template.texts)
-        for k, text in zip(members, templates[key].texts(np.array([rows[k][5] for k in members]))):
-            texts[k] = text
-    frame = pd.DataFrame.from_records(records)
-    frame.insert(len(records[0]) if records else 0, "scenario_json", _text_column(texts))  # the first row's keys, then it
-    frame.insert(0, "row", np.arange(len(frame)))
+    parts = _DesignParts(config)
+    frame = parts.frame.copy()
+    frame.insert(parts.text_position, "scenario_json", _text_column(parts.texts(0, len(frame))))
     return frame
+
+
+class _DesignParts:
+    """A design without its scenario texts (:attr:`frame`, small) and the texts of any range
+    of its rows (:meth:`texts`), so that a writer can hold one row group's texts at a time:
+    each is the scenario with its parameter set inline, about 20 kB, 1.2 GB for the default's
+    60 192 rows."""
+
+    def __init__(self, config: Mapping[str, Any]):
+        from SALib.sample import latin
+
+        inputs = load_inputs(config["inputs"])
+        problem = salib_problem(inputs)
+        params = load_parameter_set(inputs.params)
+        seed = int(config["seed"])
+        sens, bands = config["sensitivity"], config["bands"]
+        sensitivity_sizes(sens)  # n_base and replicates checked before the sample is drawn
+        rows = []
+        x_sens, replicate = sensitivity_sample(problem, int(sens["n_base"]), int(sens.get("replicates", 1)), seed)
+        sens_condition = dict(sens["condition"])
+        for k, (x, r) in enumerate(zip(x_sens, replicate)):
+            rows.append(("sensitivity", k, int(r), -1, -1, x, sens_condition))
+        x_bands = latin.sample(problem, int(bands["n_draws"]), seed=seed + 1)
+        conditions = band_conditions(bands)
+        for d, x in enumerate(x_bands):
+            for c, cond in enumerate(conditions):
+                rows.append(("bands", d, -1, d, c, x, cond))
+        self.templates: dict[str, _Template] = {}
+        self.keys: list[str] = []
+        records = []
+        for kind, sample, rep, draw, cond_id, x, cond in rows:
+            key = json.dumps(cond, sort_keys=True)
+            if key not in self.templates:
+                self.templates[key] = _Template(params, cond, inputs)
+            self.keys.append(key)
+            record = {"kind": kind, "sample": sample, "replicate": rep, "draw": draw, "condition": cond_id}
+            record.update({name: float(v) for name, v in zip(inputs.names, x)})
+            record.update({f"condition.{k}": v for k, v in cond.items()})
+            records.append(record)
+        self.samples = np.array([row[5] for row in rows], dtype=float).reshape(len(rows), len(inputs.names))
+        self.frame = pd.DataFrame.from_records(records)
+        self.frame.insert(0, "row", np.arange(len(self.frame)))
+        #: Where the texts go: after the first row's keys (and the row number), as before.
+        self.text_position = 1 + (len(records[0]) if records else 0)
+
+    def texts(self, lo: int, hi: int) -> list[str]:
+        """The scenario texts of rows lo ... hi - 1, each condition's samples at once
+        (:meth:`_Template.texts`)."""
+        out: list[str] = [""] * (hi - lo)
+        by_key: dict[str, list[int]] = {}
+        for k in range(lo, hi):
+            by_key.setdefault(self.keys[k], []).append(k)
+        for key, members in by_key.items():
+            for k, text in zip(members, self.templates[key].texts(self.samples[members])):
+                out[k - lo] = text
+        return out
 
 
 def _text_column(texts: list[str]) -> pd.Series:
@@ -954,9 +976,35 @@ def sufficiency_test(simulations: pd.DataFrame, fit: Mapping[str, Any]) -> pd.Da
 
 def write_design(config: Mapping[str, Any], output: str | Path) -> Path:
     """Write the design table (Parquet, atomically), in row groups of the chunk size, so that a
-    chunk job reads its own rows alone (:func:`read_design_chunk`)."""
-    size = config.get("chunk_size", DEFAULT_UNCERTAINTY["chunk_size"])
-    return atomic_write_parquet(output, design(config), row_group_size=int(size))
+    chunk job reads its own rows alone (:func:`read_design_chunk`).
+
+    The row groups are written one after the other, each with its own scenario texts made just
+    before: the file is :func:`design`'s frame as :func:`sidecrash.atomic.atomic_write_parquet`
+    writes it (the same bytes, tested), without holding every text at once (3.46 GB at the
+    peak for the default's 60 192 rows when it did)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    size = int(config.get("chunk_size", DEFAULT_UNCERTAINTY["chunk_size"]))
+    parts = _DesignParts(config)
+    n = len(parts.frame)
+
+    def group(lo: int) -> pa.Table:
+        hi = min(lo + size, n)
+        frame = parts.frame.iloc[lo:hi].reset_index(drop=True)
+        frame.insert(parts.text_position, "scenario_json", _text_column(parts.texts(lo, hi)))
+        return pa.Table.from_pandas(frame, preserve_index=False).replace_schema_metadata(None)
+
+    def _write(path: Path) -> None:
+        first = group(0)
+        with pq.ParquetWriter(path, first.schema, compression="zstd", write_statistics=True) as writer:
+            writer.write_table(first, row_group_size=size)
+            for lo in range(size, n, size):
+                table = group(lo)
+                writer.write_table(table if table.schema == first.schema else table.cast(first.schema),
+                                   row_group_size=size)
+
+    return atomic_write(output, _write)
 
 
 def read_design_chunk(design_path: str | Path, chunk: int, chunk_size: int) -> pd.DataFrame:

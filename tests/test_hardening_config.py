@@ -165,11 +165,12 @@ def test_crash_test_files_are_read_up_to_a_cap(tmp_path):
         isomme.read_mme(big)
 
 
-def test_the_largest_table_job_of_the_default_config_is_the_uncertainty_design():
-    # The design holds every row's scenario text (the parameter set inline, about 20 kB):
-    # measured 3.46 GB at its peak for the default's 60 192 rows, so its request must be above.
+def test_the_uncertainty_jobs_ask_for_more_than_they_were_measured_to_use():
+    # Measured 2026-12-25 on the default config (/usr/bin/time): the design, written a row group
+    # at a time, 578 MB; a chunk job of 1620 rows 690 MB.
     config = studyconfig.load_study_config([ROOT / "config" / "config.yaml"])
     found = budget.check_budget(config)
     assert found.uncertainty_rows == 2048 * (25 + 2) + 48 * 102
-    expected = budget.TABLE_BASE_MB + budget.DESIGN_ROW_KB * found.uncertainty_rows / 1024
-    assert found.table_memory_mb == pytest.approx(expected) and found.table_memory_mb > 3460
+    assert found.table_memory_mb > 578
+    chunk_mb = budget.TABLE_BASE_MB + budget.UNCERTAINTY_ROW_KB * config["uncertainty"]["chunk_size"] / 1024
+    assert chunk_mb > 690

@@ -12,6 +12,7 @@ import pytest
 
 from sidecrash import uncertainty
 from sidecrash.analysis import riskfit
+from sidecrash.atomic import atomic_write_parquet
 from sidecrash.errors import InputError
 from sidecrash.params import load_parameter_set
 
@@ -523,6 +524,10 @@ def test_a_chunk_reads_its_own_rows(tmp_path):
             pd.testing.assert_frame_equal(rows.reset_index(drop=True), expected, check_exact=True)
     with pytest.raises(InputError, match=f"{len(frame)}-row design"):
         uncertainty.read_design_chunk(path, math.ceil(len(frame) / 7), 7)
+    # Written a row group at a time (each group's texts made just before it), the file has the
+    # bytes of the whole frame written at once.
+    atomic_write_parquet(tmp_path / "whole.parquet", frame, row_group_size=7)
+    assert path.read_bytes() == (tmp_path / "whole.parquet").read_bytes()
 
 
 def test_same_seed_same_bytes(tmp_path):

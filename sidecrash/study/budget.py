@@ -27,8 +27,7 @@ from typing import Any
 from ..errors import InputError
 
 __all__ = [
-    "JOB_START_S", "RUNTIME_SAFETY", "REFERENCE_STEPS", "TABLE_BASE_MB", "TABLE_ROW_KB", "DESIGN_ROW_KB",
-    "UNCERTAINTY_ROW_KB",
+    "JOB_START_S", "RUNTIME_SAFETY", "REFERENCE_STEPS", "TABLE_BASE_MB", "TABLE_ROW_KB", "UNCERTAINTY_ROW_KB",
     "TIMESERIES_MB_PER_SCENARIO", "OTHER_JOBS", "MAX_JOBS", "MAX_TABLE_ROWS", "MAX_JOB_MEMORY_MB",
     "MAX_JOB_RUNTIME_MIN", "Budget", "first_non_finite", "runtime_min", "study_budget", "check_budget",
 ]
@@ -56,12 +55,6 @@ TABLE_BASE_MB = 500
 #: Memory per scenario of the rules that hold the whole study table [kB] (measured: 1.3 kB
 #: per row in memory, 4.2 kB per row at the peak of fit_risk on 100 000 rows).
 TABLE_ROW_KB = 8
-
-#: Memory per row of the uncertainty design while it is written [kB]: each row's scenario text
-#: holds the parameter set inline (about 20 kB), kept as text, as an arrow column and in the
-#: Parquet pages (measured 2026-12-25: 3.46 GB at the peak for 60 192 rows, 49 kB a row above
-#: TABLE_BASE_MB).
-DESIGN_ROW_KB = 56
 
 #: Memory per row of an uncertainty chunk job [kB]: its row group of scenario texts as read,
 #: the parsed batch, the kept collision runs and series tables (measured 2026-12-25: 690 MB at
@@ -113,7 +106,7 @@ class Budget:
         All jobs of a run with the uncertainty target (at most) [-].
     chunk_memory_mb, table_memory_mb : float
         Memory of one simulate_chunk job and of the job holding the largest table (the study
-        table, or the uncertainty design with its scenario texts) [MB].
+        table or the uncertainty design, written a row group at a time) [MB].
     chunk_runtime_min : int
         Wall time requested for one simulate_chunk job [min].
     """
@@ -191,7 +184,7 @@ def study_budget(config: Mapping[str, Any]) -> Budget:
         uncertainty_chunks=unc_chunks,
         jobs=chunks + unc_chunks + OTHER_JOBS,
         chunk_memory_mb=TABLE_BASE_MB + histories_mb,
-        table_memory_mb=TABLE_BASE_MB + max(TABLE_ROW_KB * max(points, rows), DESIGN_ROW_KB * rows) / 1024,
+        table_memory_mb=TABLE_BASE_MB + TABLE_ROW_KB * max(points, rows) / 1024,
         chunk_runtime_min=runtime_min(scenario_cpu_s * min(chunk_size, points)),
     )
 

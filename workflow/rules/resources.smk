@@ -16,10 +16,11 @@
 #   TABLE_BASE_MB + TABLE_ROW_KB and TABLE_ROW_S per scenario.
 # - validate: about 1 min (README); calibrate: about 4 min (docs/calibration.md). Requested:
 #   5 min and 20 min.
-# - uncertainty_design (2026-12-25, /usr/bin/time, default config): 12 s and 3.46 GB for
-#   60 192 rows (their scenario texts, the parameter set inline); uncertainty_chunk: 690 MB
-#   for 1620 rows, 419 MB for 252. Requested: TABLE_BASE_MB + DESIGN_ROW_KB or
-#   UNCERTAINTY_ROW_KB per row (a request of TABLE_BASE_MB alone, before, was under both).
+# - uncertainty_design (2026-12-25, /usr/bin/time, default config, 60 192 rows): 6.3 s and
+#   578 MB, written a row group at a time (3.46 GB when it held every scenario text at once,
+#   against a request of 981 MB). uncertainty_chunk: 690 MB for 1620 rows, 419 MB for 252.
+#   Requested: the tables' rule, and TABLE_BASE_MB + UNCERTAINTY_ROW_KB per row for a chunk
+#   (TABLE_BASE_MB alone, before, was under what it used).
 #
 # One collision costs config cluster.scenario_cpu_s at the default solver settings (0.15 s
 # at 5e-4 s steps, 300 RK4 steps); a base scenario with other solver settings scales it by its
@@ -38,8 +39,8 @@ from sidecrash.columns import SCENARIO_COLUMN
 # The cost model's constants (JOB_START_S, RUNTIME_SAFETY, REFERENCE_STEPS, TABLE_BASE_MB,
 # TABLE_ROW_KB, TIMESERIES_MB_PER_SCENARIO) and runtime_min() live in sidecrash.study.budget,
 # which checks a config's derived sizes with the same model before the DAG is built.
-from sidecrash.study.budget import (DESIGN_ROW_KB, JOB_START_S, REFERENCE_STEPS, RUNTIME_SAFETY, TABLE_BASE_MB,
-                                    TABLE_ROW_KB, UNCERTAINTY_ROW_KB,
+from sidecrash.study.budget import (JOB_START_S, REFERENCE_STEPS, RUNTIME_SAFETY, TABLE_BASE_MB, TABLE_ROW_KB,
+                                    UNCERTAINTY_ROW_KB,
                                     TIMESERIES_MB_PER_SCENARIO, runtime_min)
 
 #: Time per scenario of the rules that hold the whole study table [s] (measured: fit_risk
@@ -134,12 +135,8 @@ SIDE_TEST_RESOURCES = {"mem_mb": TABLE_BASE_MB,
 #: Rows of the uncertainty design [-] (its chunk files follow from the config, common.smk).
 N_UNCERTAINTY = len(uncertainty_chunk_labels()) * config["uncertainty"]["chunk_size"]
 
-#: Tables of the uncertainty design (gather, analysis with bootstrap, figures) [MB, min].
+#: Tables of the uncertainty design (design, gather, analysis with bootstrap, figures) [MB, min].
 UNCERTAINTY_TABLE_RESOURCES = table_resources(N_UNCERTAINTY)
-
-#: The design itself: every row's scenario text, the parameter set inline [MB, min].
-UNCERTAINTY_DESIGN_RESOURCES = {**UNCERTAINTY_TABLE_RESOURCES,
-                                "mem_mb": TABLE_BASE_MB + math.ceil(DESIGN_ROW_KB * N_UNCERTAINTY / 1024)}
 
 
 def uncertainty_chunk_resources():

@@ -14,7 +14,7 @@ rule uncertainty_design:
         result("logs/uncertainty/design.log"),
     threads: 1
     resources:
-        **UNCERTAINTY_DESIGN_RESOURCES,
+        **UNCERTAINTY_TABLE_RESOURCES,
     conda:
         "../envs/sidecrash.yaml"
     script:
