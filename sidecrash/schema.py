@@ -259,8 +259,9 @@ def _equal(one: Any, two: Any) -> bool:
 
 
 def _resolve(root: Mapping[str, Any], ref: str) -> Any:
-    """A reference within the document (``#/$defs/zone``), else :class:`_Unsure`."""
-    if not ref.startswith("#"):
+    """A JSON pointer within the document (``#/$defs/zone``), else :class:`_Unsure` (another
+    document, an anchor such as ``#zone``, a percent-encoded pointer)."""
+    if not (ref == "#" or ref.startswith("#/")) or "%" in ref:
         raise _Unsure(ref)
     node: Any = root
     for part in ref[1:].split("/")[1:]:

@@ -186,6 +186,7 @@ def test_the_walk_reads_each_keyword_as_jsonschema(instance, fragment, valid):
 @pytest.mark.parametrize("fragment", [
     {"patternProperties": {"^x": {}}, "additionalProperties": False},
     {"$ref": "other.schema.yaml#/$defs/zone"},
+    {"$ref": "#zone", "$defs": {"zone": {"$anchor": "zone", "type": "string"}}},
     {"$id": "https://example.org/s", "type": "object"},
     {"contains": {"type": "string"}, "minContains": 2},
     {"unevaluatedProperties": False},
