@@ -98,9 +98,11 @@ def _config(tmp_path: Path, overrides: dict) -> dict:
                 "striking_mass_kg": {"min": 1000.0, "max": 3500.0, "step": 1.0}}}, "study.chunk_size"),  # 20 GB
     ({"study": {"chunk_size": 20000, "striking_mass_kg": {"min": 1000.0, "max": 3500.0, "step": 1.0}},
       "cluster": {"scenario_cpu_s": 100.0}}, "study.chunk_size"),  # 46 days of wall time per job
+    ({"uncertainty": {"chunk_size": 5000, "sensitivity": {"n_base": 2048}},
+      "cluster": {"scenario_cpu_s": 100.0}}, "uncertainty.chunk_size"),  # 11.6 days per uncertainty job
 ], ids=["cpu-nan", "cpu-1e308", "n_base-1e9", "chunk-1e23", "name-256", "name-newline", "path-newline",
         "offset-inf", "nested-above-n_base", "replicates-not-dividing", "replicates-fraction", "too-many-chunks", "too-many-uncertainty-chunks", "too-large-design", "chunk-memory",
-        "chunk-runtime"])
+        "chunk-runtime", "uncertainty-chunk-runtime"])
 def test_check_config_refuses_resource_traps_by_name(tmp_path, overrides, field):
     with pytest.raises(InputError) as info:
         preflight.check_config(_config(tmp_path, overrides))
@@ -172,5 +174,5 @@ def test_the_uncertainty_jobs_ask_for_more_than_they_were_measured_to_use():
     found = budget.check_budget(config)
     assert found.uncertainty_rows == 2048 * (25 + 2) + 48 * 102
     assert found.table_memory_mb > 578
-    chunk_mb = budget.TABLE_BASE_MB + budget.UNCERTAINTY_ROW_KB * config["uncertainty"]["chunk_size"] / 1024
-    assert chunk_mb > 690
+    assert found.uncertainty_chunk_memory_mb == budget.uncertainty_chunk_memory_mb(config["uncertainty"]["chunk_size"])
+    assert found.uncertainty_chunk_memory_mb > 690

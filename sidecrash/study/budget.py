@@ -29,7 +29,8 @@ from ..errors import InputError
 __all__ = [
     "JOB_START_S", "RUNTIME_SAFETY", "REFERENCE_STEPS", "TABLE_BASE_MB", "TABLE_ROW_KB", "UNCERTAINTY_ROW_KB",
     "TIMESERIES_MB_PER_SCENARIO", "OTHER_JOBS", "MAX_JOBS", "MAX_TABLE_ROWS", "MAX_JOB_MEMORY_MB",
-    "MAX_JOB_RUNTIME_MIN", "Budget", "first_non_finite", "runtime_min", "study_budget", "check_budget",
+    "MAX_JOB_RUNTIME_MIN", "Budget", "first_non_finite", "runtime_min", "uncertainty_chunk_memory_mb",
+    "study_budget", "check_budget",
 ]
 
 # The workflow's cost model (measured on the project's 2-core machine, 2026-12-16; the
@@ -109,6 +110,8 @@ class Budget:
         table or the uncertainty design, written a row group at a time) [MB].
     chunk_runtime_min : int
         Wall time requested for one simulate_chunk job [min].
+    uncertainty_chunk_memory_mb, uncertainty_chunk_runtime_min : int
+        Memory [MB] and wall time [min] requested for one uncertainty_chunk job.
     """
 
     grid_points: int
@@ -119,6 +122,8 @@ class Budget:
     chunk_memory_mb: float
     table_memory_mb: float
     chunk_runtime_min: int
+    uncertainty_chunk_memory_mb: int = 0
+    uncertainty_chunk_runtime_min: int = 0
 
 
 def first_non_finite(value: Any, where: str = "") -> tuple[str, float] | None:
@@ -139,6 +144,12 @@ def first_non_finite(value: Any, where: str = "") -> tuple[str, float] | None:
 def runtime_min(cpu_s: float) -> int:
     """Wall time to request for a job of estimated CPU time ``cpu_s`` [s], whole minutes [min]."""
     return max(1, math.ceil((JOB_START_S + RUNTIME_SAFETY * cpu_s) / 60.0))
+
+
+def uncertainty_chunk_memory_mb(rows: int) -> int:
+    """Memory to request for an uncertainty chunk job of ``rows`` design rows [MB]:
+    TABLE_BASE_MB + UNCERTAINTY_ROW_KB per row."""
+    return TABLE_BASE_MB + math.ceil(UNCERTAINTY_ROW_KB * rows / 1024)
 
 
 def _count(spec: Mapping[str, float]) -> int:
@@ -186,6 +197,9 @@ def study_budget(config: Mapping[str, Any]) -> Budget:
         chunk_memory_mb=TABLE_BASE_MB + histories_mb,
         table_memory_mb=TABLE_BASE_MB + TABLE_ROW_KB * max(points, rows) / 1024,
         chunk_runtime_min=runtime_min(scenario_cpu_s * min(chunk_size, points)),
+        uncertainty_chunk_memory_mb=uncertainty_chunk_memory_mb(min(int(unc["chunk_size"]), rows)),
+        uncertainty_chunk_runtime_min=runtime_min(float(config["cluster"]["scenario_cpu_s"])
+                                                  * min(int(unc["chunk_size"]), rows)),
     )
 
 
@@ -234,6 +248,11 @@ def check_budget(config: Mapping[str, Any]) -> Budget:
          f"{budget.chunk_runtime_min} min)"),
         (budget.table_memory_mb <= MAX_JOB_MEMORY_MB, "study", f"{budget.grid_points} grid points",
          f"tables that fit in {MAX_JOB_MEMORY_MB} MB"),
+        (budget.uncertainty_chunk_memory_mb <= MAX_JOB_MEMORY_MB
+         and budget.uncertainty_chunk_runtime_min <= MAX_JOB_RUNTIME_MIN, "uncertainty.chunk_size", unc["chunk_size"],
+         f"uncertainty chunks of at most {MAX_JOB_MEMORY_MB} MB ({UNCERTAINTY_ROW_KB} kB a row) and "
+         f"{MAX_JOB_RUNTIME_MIN} min wall time by cluster.scenario_cpu_s = {config['cluster']['scenario_cpu_s']:g} s "
+         f"(this one needs {budget.uncertainty_chunk_memory_mb} MB and {budget.uncertainty_chunk_runtime_min} min)"),
     )
     for ok, field, value, allowed in rules:
         if not ok:

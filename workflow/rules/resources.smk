@@ -40,7 +40,7 @@ from sidecrash.columns import SCENARIO_COLUMN
 # TABLE_ROW_KB, TIMESERIES_MB_PER_SCENARIO) and runtime_min() live in sidecrash.study.budget,
 # which checks a config's derived sizes with the same model before the DAG is built.
 from sidecrash.study.budget import (JOB_START_S, REFERENCE_STEPS, RUNTIME_SAFETY, TABLE_BASE_MB, TABLE_ROW_KB,
-                                    UNCERTAINTY_ROW_KB,
+                                    uncertainty_chunk_memory_mb,
                                     TIMESERIES_MB_PER_SCENARIO, runtime_min)
 
 #: Time per scenario of the rules that hold the whole study table [s] (measured: fit_risk
@@ -142,5 +142,4 @@ UNCERTAINTY_TABLE_RESOURCES = table_resources(N_UNCERTAINTY)
 def uncertainty_chunk_resources():
     """mem_mb [MB] and runtime [min] of one uncertainty_chunk job (a parameter set per row)."""
     size = config["uncertainty"]["chunk_size"]
-    return {"mem_mb": TABLE_BASE_MB + math.ceil(UNCERTAINTY_ROW_KB * size / 1024),
-            "runtime": runtime_min(SCENARIO_CPU_S * size)}
+    return {"mem_mb": uncertainty_chunk_memory_mb(size), "runtime": runtime_min(SCENARIO_CPU_S * size)}
