@@ -222,7 +222,7 @@ def _describe(schema: Any) -> str:
 
 
 class _Unsure(Exception):
-    """A schema the fast check (:func:`valid_fast`) does not follow (a keyword it does not know,
+    """A schema the fast check (:func:`fast_verdict`) does not follow (a keyword it does not know,
     a reference outside the document): jsonschema decides."""
 
 
@@ -417,11 +417,6 @@ def fast_verdict(instance: Any, schema: Mapping[str, Any]) -> bool | None:
         return None
 
 
-def valid_fast(instance: Any, schema: Mapping[str, Any]) -> bool:
-    """True when :func:`fast_verdict` finds ``instance`` valid (False: invalid or not followed)."""
-    return fast_verdict(instance, schema) is True
-
-
 def _first_error(validator: Any, instance: Any) -> Any:
     import jsonschema
 
@@ -446,7 +441,7 @@ def violation(instance: Any, schema: str | Path | Mapping[str, Any]) -> Violatio
     """
     if not isinstance(schema, Mapping):
         schema = load_schema(schema)
-    if valid_fast(instance, schema):
+    if fast_verdict(instance, schema) is True:  # valid by the direct walk: jsonschema need not look
         return None
     error = _first_error(_validator_class()(schema), instance)
     if error is None:

@@ -485,9 +485,8 @@ PARSE_BATCH_ROWS = 100
 
 def _simulate_rows(rows: pd.DataFrame) -> pd.DataFrame:
     """The design rows simulated (:func:`run_design_chunk`), :data:`PARSE_BATCH_ROWS` at a time."""
-    from .batch import simulate_many
+    from .batch import PROGRESS_MIN_SCENARIOS, simulate_many
     from .columns import ERROR_COLUMN, STATUS_COLUMN
-    from .batch import PROGRESS_MIN_SCENARIOS
     from .progress import Progress
 
     texts = rows["scenario_json"].tolist()

@@ -194,7 +194,6 @@ def test_the_walk_reads_each_keyword_as_jsonschema(instance, fragment, valid):
 ])
 def test_what_the_walk_does_not_follow_goes_to_jsonschema(fragment):
     assert schema.fast_verdict({"x": "a"}, fragment) is None
-    assert schema.valid_fast({"x": "a"}, fragment) is False
 
 
 def test_a_refused_document_keeps_jsonschemas_message():

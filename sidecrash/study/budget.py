@@ -122,8 +122,8 @@ class Budget:
     chunk_memory_mb: float
     table_memory_mb: float
     chunk_runtime_min: int
-    uncertainty_chunk_memory_mb: int = 0
-    uncertainty_chunk_runtime_min: int = 0
+    uncertainty_chunk_memory_mb: int
+    uncertainty_chunk_runtime_min: int
 
 
 def first_non_finite(value: Any, where: str = "") -> tuple[str, float] | None:
