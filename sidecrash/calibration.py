@@ -39,7 +39,7 @@ from .yamlio import read_yaml_file
 __all__ = [
     "write_parameter_set", "write_fit_report", "write_validation",
     "CALIBRATION_DIR", "CalibrationSpec", "CalibrationResult", "load_spec", "apply_parameters",
-    "calibrate", "validate", "sensitivity", "probe_metrics", "dump_parameter_set",
+    "calibrate", "validate", "sensitivity", "probe_metrics", "achieved_value", "dump_parameter_set",
 ]
 
 #: Folder of the bundled calibration specs and priors.
@@ -304,7 +304,7 @@ KNOWN_PARAMETERS = frozenset({
     *CAR_VALUES, "torso_door_stiffness_N_per_m"})
 
 
-def _achieved(metrics: Mapping[str, float], target: Target) -> float:
+def achieved_value(metrics: Mapping[str, float], target: Target) -> float:
     """A target's achieved value among the probe metrics; a name no probe computes is an
     :class:`InputError` naming it (instead of a KeyError deep in a fit)."""
     if target.name not in metrics:
@@ -540,7 +540,7 @@ def calibrate(spec: CalibrationSpec | str | Path = "sedan-2001") -> CalibrationR
         nonlocal nfev
         nfev += 1
         m = probe_metrics(apply_parameters(prior, spec, structure_values(x)), spec, stages=("structure",))
-        return np.array([t.residual(_achieved(m, t)) for t in structure_targets])
+        return np.array([t.residual(achieved_value(m, t)) for t in structure_targets])
 
     x0 = np.array([_to_x(p, p.initial) for p in free])
     lo = np.array([_to_x(p, p.lower) for p in free])
@@ -558,7 +558,7 @@ def calibrate(spec: CalibrationSpec | str | Path = "sedan-2001") -> CalibrationR
         nonlocal nfev
         nfev += 1
         m = probe_metrics(apply_parameters(fitted, spec, {par.name: _from_x(par, x)}), spec, stages=("occupant",))
-        return float(sum(t.residual(_achieved(m, t)) ** 2 for t in occupant_targets))
+        return float(sum(t.residual(achieved_value(m, t)) ** 2 for t in occupant_targets))
 
     res = minimize_scalar(occupant_cost, bounds=(_to_x(par, par.lower), _to_x(par, par.upper)), method="bounded",
                           options={"xatol": 1e-3, "maxiter": _MAX_ITER_SCALAR})
@@ -693,7 +693,7 @@ def validate(params: str | Path | Mapping[str, Any] = "sedan-2001", spec: Calibr
     m = probe_metrics(p, spec)
     rows = []
     for t in spec.targets:
-        achieved = float(_achieved(m, t))
+        achieved = float(achieved_value(m, t))
         rows.append({"target": t.name, "source": t.source, "expected": t.expected_text,
                      "achieved": _round(achieved) if math.isfinite(achieved) else achieved,
                      "tolerance": t.tolerance_text, "passed": t.passed(achieved), "required": t.required,

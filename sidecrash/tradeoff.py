@@ -89,7 +89,7 @@ def parameter_scan(axes: Mapping[str, Sequence[float]], params: str | Path | Map
         then "grid"), one column per axis, each scored target's achieved value (its name) and
         ``<name>_passed``, :data:`MET_COLUMN` and :data:`COUNTED_COLUMN`.
     """
-    from .calibration import CalibrationSpec, _achieved, apply_parameters, load_spec, probe_metrics
+    from .calibration import CalibrationSpec, achieved_value, apply_parameters, load_spec, probe_metrics
     from .params import load_parameter_set
 
     if not isinstance(spec, CalibrationSpec):
@@ -107,7 +107,7 @@ def parameter_scan(axes: Mapping[str, Sequence[float]], params: str | Path | Map
         row: dict[str, Any] = {POINT_COLUMN: label, **chosen}
         met = 0
         for t in targets:
-            achieved = float(_achieved(metrics, t))
+            achieved = float(achieved_value(metrics, t))
             passed = t.passed(achieved)
             row[t.name] = achieved
             row[t.name + PASSED_SUFFIX] = passed

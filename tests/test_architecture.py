@@ -231,7 +231,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("crash tests", ("crashtest",)),
     ("study", ("study",)),
     ("analysis", ("analysis", "literature")),
-    ("model studies", ("calibration", "variants", "sidetests", "uncertainty")),
+    ("model studies", ("calibration", "variants", "tradeoff", "sidetests", "uncertainty")),
     # The preflight lives with the study but checks every section of the config, so it calls
     # the checks of every layer below (the analysis, the crash tests, the model studies);
     # study.inputs (the input files of the workflow's rules, named from every section) and
