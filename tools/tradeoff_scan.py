@@ -4,8 +4,8 @@ Issue 20 asks for the NCAP test's derived time of maximum crush within 55-95 ms 
 Delta-V within 10 % of 6.6 m/s. Both depend on how much the side springs back and how fast
 (its largest elastic recovery e_max and its unloading exponent n). This scan scores a grid of
 the two, every other value as the bundled set has it, on every structure-stage target of the
-spec, and states the frontier between those two targets. About 1.3 s a point here (load about
-1, 2026-12-25).
+spec, and states the frontier between those two targets. The default 33 points take about 6 s
+here (load about 0.8, 2026-12-25).
 
 Run: ``.venv/bin/python tools/tradeoff_scan.py [--out DIR] [--axis NAME=V1,V2,...]``
 (default DIR docs; each ``--axis`` replaces the default grid's axes). It writes
@@ -17,8 +17,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from sidecrash.errors import EXIT_BAD_INPUT, InputError
 from sidecrash.atomic import atomic_write_csv, atomic_write_text
+from sidecrash.calibration import load_spec
+from sidecrash.errors import EXIT_BAD_INPUT, InputError
 from sidecrash.tradeoff import frontier, parameter_scan, scan_markdown
 
 #: The default grid: e_max up to the spec's bound (0.15 m), n around the fitted 5.5 (finer
@@ -57,8 +58,11 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_csv(out / "tradeoff-side-recovery.csv", scan, float_format="%.6g")
+    spec = load_spec("sedan-2001")
+    time_target, dv_target = spec.target(TIME), spec.target(DELTA_V)
     summary = (f"Points scored: {time_front['points']}. Passing both the derived time of maximum crush "
-               f"(55-95 ms) and the peak Delta-V (6.6 +- 0.66 m/s): {time_front['both']}. "
+               f"({time_target.expected_text} ms) and the peak Delta-V ({dv_target.expected_text} "
+               f"{dv_target.tolerance_text} m/s): {time_front['both']}. "
                f"Latest derived time where the peak Delta-V holds: {time_front['best']:.1f} ms; "
                f"least peak Delta-V where the derived time holds: {dv_front['best']:.3f} m/s.\n")
     text = ("<!-- Written by tools/tradeoff_scan.py (sidecrash.tradeoff); a value outside its target is "
