@@ -31,6 +31,8 @@ SHOWN = ["ncap_t_max_crush_accel_ms", "ncap_peak_delta_v_m_s", "ncap_t_half_delt
          "restitution_30kmh", "restitution_60kmh", "restitution_drop_30_60kmh", "E_SI_example_kJ",
          "iihs_b_pillar_to_seat_centreline_cm"]
 TIME, DELTA_V = "ncap_t_max_crush_accel_ms", "ncap_peak_delta_v_m_s"
+#: The calibration spec and the parameter set the scan varies (the bundled ones).
+SPEC = "sedan-2001"
 
 
 def _axis(text: str) -> tuple[str, list[float]]:
@@ -49,7 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         axes = dict(_axis(a) for a in args.axis) if args.axis else AXES
-        scan = parameter_scan(axes)
+        spec = load_spec(SPEC)
+        scan = parameter_scan(axes, params=SPEC, spec=spec)
         time_front = frontier(scan, TIME, DELTA_V, maximise=True)
         dv_front = frontier(scan, DELTA_V, TIME, maximise=False)
     except InputError as exc:
@@ -58,7 +61,6 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_csv(out / "tradeoff-side-recovery.csv", scan, float_format="%.6g")
-    spec = load_spec("sedan-2001")
     time_target, dv_target = spec.target(TIME), spec.target(DELTA_V)
     summary = (f"Points scored: {time_front['points']}. Passing both the derived time of maximum crush "
                f"({time_target.expected_text} ms) and the peak Delta-V ({dv_target.expected_text} "
